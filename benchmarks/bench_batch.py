@@ -30,9 +30,9 @@ from pathlib import Path
 
 import numpy as np
 
-from vsoil.batch import DEFAULT_SPECTRA, solve_many
-from vsoil.config import load_schema, load_study, validate_case
-from vsoil.linear import solve_validated
+from vsoil.study.batch import DEFAULT_SPECTRA, solve_many
+from vsoil.study.config import load_schema, load_study, validate_case
+from vsoil.study.stages import linear_solution
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -86,7 +86,7 @@ def compare(res, validated, sample):
     idx = range(len(validated)) if sample == 0 else np.linspace(0, len(validated) - 1, sample).astype(int)
     worst_z, worst_s = 0.0, 0.0
     for i in idx:
-        sol = solve_validated(validated[i])
+        sol = linear_solution(validated[i])
         worst_z = max(worst_z, abs(res.z_rms_df[i] / sol.z_rms_df - 1.0),
                       abs(res.z_rms_domega[i] / sol.z_rms_domega - 1.0))
         ref = {"S_YY": sol.S_YY, "S_zz": sol.S_zz, "S_FF": sol.psd(sol.F), "S_soil": sol.psd(sol.Y_soil),
@@ -129,11 +129,11 @@ def main():
           f"{args.n_speeds} speeds), {fr['points']} frequencies {fr['min']}-{fr['max']} Hz")
 
     one = validate_case(raw[0])
-    solve_validated(one)  # warm caches (receptance grids, imports)
+    linear_solution(one)  # warm caches (receptance grids, imports)
     t_one = []
     for _ in range(5):
         t0 = time.perf_counter()
-        solve_validated(one)
+        linear_solution(one)
         t_one.append(time.perf_counter() - t0)
     t_one = min(t_one)
 

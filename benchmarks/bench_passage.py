@@ -26,8 +26,9 @@ import numpy as np
 from scipy import signal
 
 from vsoil import timedomain as td
-from vsoil.config import load_study
-from vsoil.linear import characterize_case, solve
+from vsoil.linear import solve
+from vsoil.study.config import load_study
+from vsoil.study.stages import characterize_case, linear_solution, nonlinear_solution
 
 ROOT = Path(__file__).resolve().parents[1]
 RHEOLOGY = dict(a=1.716e-5, B=1.716e-5, m=0.5)
@@ -132,17 +133,15 @@ def main():
               f"{np.std(nl.sprung_acceleration):.3f} m/s2 (linear {np.std(ss.sprung_acceleration):.3f}); "
               f"{wall:.1f} s, nfev {nl.info['nfev']}")
     try:
-        from vsoil import nonlinear as nlfd
 
         for lin_kind in ("statistical", "per_bin"):
-            sol = nlfd.solve_validated(case, linearization=lin_kind)
+            sol = nonlinear_solution(case, linearization=lin_kind)
             print(f"   vsoil.nonlinear ({lin_kind}): F_rms {sol.F_rms:.0f} N, z_rms {sol.z_rms_df * 1e3:.4f} mm"
                   + (f", F_stat {sol.info['F_statistical']:.0f} N" if "F_statistical" in sol.info else ""))
     except Exception as exc:  # the module is written concurrently
         print(f"   vsoil.nonlinear not usable: {exc!r}")
-    from vsoil.linear import solve_validated
 
-    ls = solve_validated(case)
+    ls = linear_solution(case)
     print(f"   vsoil.linear (eta = {ls.compaction_ratio / np.pi:.3f}): z_rms {ls.z_rms_df * 1e3:.4f} mm")
 
     if not args.skip_static:

@@ -18,7 +18,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from vsoil import recording
+from vsoil.io import recording
 
 TARGET_S = 5.0
 TARGET_MB = 60.0

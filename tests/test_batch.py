@@ -7,10 +7,11 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from vsoil import batch, halfspace
-from vsoil.batch import SPECTRA, IntegralTable, integral_table, solve_many
-from vsoil.config import ConfigError, validate_case
-from vsoil.linear import solve_validated
+from vsoil import halfspace
+from vsoil.study import batch
+from vsoil.study.batch import SPECTRA, IntegralTable, integral_table, solve_many
+from vsoil.study.config import ConfigError, validate_case
+from vsoil.study.stages import linear_solution
 
 ALL = tuple(SPECTRA)
 
@@ -68,7 +69,7 @@ def varied(paper_study):
 
 @pytest.fixture(scope="module")
 def per_case(varied):
-    return {k: solve_validated(c) for k, c in varied.items()}
+    return {k: linear_solution(c) for k, c in varied.items()}
 
 
 def test_exact_path_matches_per_case_solve(varied, per_case):

@@ -2,8 +2,8 @@
 
 import pytest
 
-from vsoil.claims import linear_claims, write_claims
-from vsoil.linear import solve_case
+from vsoil.paper.claims import linear_claims, write_claims
+from vsoil.study.stages import linear_stage
 
 STATUSES = {"reproduced", "not reproduced", "ambiguous", "partly reproduced"}
 ROLES = {"REF-CLAY": "ref_clay", "LOAM": "loam", "CLAY-2MS-i": "clay_2ms_i", "CLAY-2MS-ii": "clay_2ms_ii"}
@@ -12,7 +12,7 @@ ROLES = {"REF-CLAY": "ref_clay", "LOAM": "loam", "CLAY-2MS-i": "clay_2ms_i", "CL
 @pytest.fixture(scope="module")
 def rows(paper_study):
     cases = {role: paper_study["cases"][name] for role, name in ROLES.items()}
-    return {r["id"]: r for r in linear_claims({k: solve_case(c) for k, c in cases.items()}, cases)}
+    return {r["id"]: r for r in linear_claims({k: linear_stage(c) for k, c in cases.items()}, cases)}
 
 
 def test_every_section2_claim_has_a_row(rows):

@@ -8,9 +8,9 @@ import copy
 import pytest
 import yaml
 
-from vsoil.config import ConfigError, load_study, load_yaml, validate_study
-from vsoil.linear import solve_case
 from tests.conftest import ROOT
+from vsoil.study.config import ConfigError, load_study, load_yaml, validate_study
+from vsoil.study.stages import linear_stage
 
 
 def _raw_paper():
@@ -72,7 +72,7 @@ def test_bad_config_is_rejected_naming_key_and_reason(key, value, words):
 def test_library_raises_value_error_on_the_same_inputs(key, value, words, ref_case):
     _set(ref_case, key, value)
     with pytest.raises(ValueError, match=words[-1].replace("(", r"\(").replace("'", "'")):
-        solve_case(ref_case)
+        linear_stage(ref_case)
 
 
 def test_negative_poisson_accepted_when_explicitly_allowed(paper_study):

@@ -3,13 +3,13 @@
 import netCDF4
 from numpy.testing import assert_array_equal
 
-from vsoil.datasets import read_netcdf, write_netcdf
-from vsoil.linear import solve_case
+from vsoil.io.datasets import read_netcdf, write_netcdf
+from vsoil.study.stages import linear_stage
 
 
 def test_linear_dataset_round_trip_and_plain_netcdf_readability(tmp_path, ref_case):
     ref_case["frequency"]["points"] = 64
-    ds = solve_case(ref_case)
+    ds = linear_stage(ref_case)
     path = write_netcdf(ds, tmp_path / "linear.nc")
     back = read_netcdf(path)
     for name in ds.data_vars:

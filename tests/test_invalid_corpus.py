@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from tests.conftest import ROOT
-from vsoil.config import ConfigError, load_study
+from vsoil.study.config import ConfigError, load_study
 
 CORPUS = sorted((Path(__file__).parent / "invalid").glob("*.yaml"))
 

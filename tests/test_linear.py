@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from vsoil.linear import band_mean_square, solve_case, solve_validated, system_stiffness
+from vsoil.linear import band_mean_square, system_stiffness
+from vsoil.study.stages import linear_solution, linear_stage
 
 PUBLIC = ["K_soil", "K_veh", "K_sys", "F", "Y_soil", "Y_veh", "Y_sprung", "Y_c", "z"]
 
@@ -18,7 +19,7 @@ def ref(paper_study):
 
 @pytest.fixture(scope="module")
 def ref_ds(ref):
-    return solve_case(ref)
+    return linear_stage(ref)
 
 
 def test_solve_case_public_variables(ref_ds):
@@ -65,7 +66,7 @@ def test_z_rms_conventions_differ_by_sqrt_2pi(ref_ds):
 def test_z_rms_domega_option(ref):
     case = copy.deepcopy(ref)
     case["sinkage_convention"] = "domega"
-    ds = solve_case(case)
+    ds = linear_stage(case)
     assert float(ds["z_rms"]) == float(ds["z_rms_domega"])
 
 
@@ -75,7 +76,7 @@ def test_z_rms_does_not_depend_on_the_grid_band_width(ref):
     for points in (500, 8000):
         case = copy.deepcopy(ref)
         case["frequency"]["points"] = points
-        values.append(solve_validated(case).z_rms_df)
+        values.append(linear_solution(case).z_rms_df)
     assert_allclose(values[0], values[1], rtol=2e-3)
 
 

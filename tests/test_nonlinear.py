@@ -10,12 +10,17 @@ from scipy import integrate, optimize, special
 
 from vsoil import halfspace
 from vsoil import nonlinear as nl
-from vsoil.config import validate_case
-from vsoil.datasets import read_netcdf, write_netcdf
-from vsoil.linear import characterize_case
-from vsoil.linear import solve_case as linear_solve_case
-from vsoil.linear import solve_validated as linear_solve_validated
+from vsoil.io.datasets import read_netcdf, write_netcdf
 from vsoil.plots.nonlinear import fig12, fig_bin_width
+from vsoil.study.config import validate_case
+from vsoil.study.stages import (
+    bin_width_study,
+    characterize_case,
+    nonlinear_solution,
+    nonlinear_stage,
+)
+from vsoil.study.stages import linear_solution as linear_solve_validated
+from vsoil.study.stages import linear_stage as linear_solve_case
 from vsoil.vehicle import vehicle_from_config
 
 RHEOLOGY = {"a": 1.716e-5, "B": 1.716e-5, "m": 0.5}  # App. A, reading R1
@@ -41,7 +46,7 @@ def loam(paper_study):
 
 @pytest.fixture(scope="module")
 def clay_solution(clay):
-    return nl.solve_validated(validate_case(clay))
+    return nonlinear_solution(validate_case(clay))
 
 
 @pytest.fixture(scope="module")
@@ -115,7 +120,7 @@ def test_P46_literal_law_time_average_differs_from_eq39():
 def test_a_sigma_at_the_stresses_that_occur(clay_solution, clay):
     """The sinh series of eq (38) is truncated: a sigma is ~0.8 per_bin, ~8.5 statistical (not << 1)."""
     assert_allclose(clay_solution.max_a_sigma, 0.792, rtol=0.01)
-    stat = nl.solve_validated(validate_case(clay), linearization="statistical")
+    stat = nonlinear_solution(validate_case(clay), linearization="statistical")
     assert_allclose(stat.max_a_sigma, 8.50, rtol=0.01)
     # where a sigma is small (the per_bin grid points above 50 Hz) the truncation is negligible
     f = clay_solution.frequency
@@ -178,7 +183,7 @@ def test_compaction_loss_factor_of_the_linear_model_is_its_eta(clay):
 @pytest.mark.parametrize("which", ["clay", "loam"])
 def test_P52_iteration_converges_at_every_frequency_for_both_soils(which, linearization, request):
     case = request.getfixturevalue(which)
-    s = nl.solve_validated(validate_case(case), linearization=linearization)
+    s = nonlinear_solution(validate_case(case), linearization=linearization)
     assert s.converged.all() and s.converged.size == 2000
     assert np.all(np.isfinite(s.F)) and np.all(np.isfinite(s.K_soil))
     lo, med, hi = s.iteration_stats
@@ -201,9 +206,9 @@ def test_X7_identities_of_the_nonlinear_solution(clay_solution):
 
 def test_starts_1000x_above_and_below_the_linear_force_converge_to_the_same_force(clay, clay_linear):
     case = validate_case(clay)
-    ref = nl.solve_validated(case, initial="linear")
-    up = nl.solve_validated(case, initial=1e3 * clay_linear.F)
-    down = nl.solve_validated(case, initial=1e-3 * clay_linear.F)
+    ref = nonlinear_solution(case, initial="linear")
+    up = nonlinear_solution(case, initial=1e3 * clay_linear.F)
+    down = nonlinear_solution(case, initial=1e-3 * clay_linear.F)
     for s in (up, down):
         assert s.converged.all()
         assert_allclose(s.F, ref.F, rtol=1e-9)
@@ -230,9 +235,9 @@ def test_fixed_point_agrees_with_brentq_and_with_the_bracketed_newton_solve(clay
 def test_nonconvergence_is_raised_or_flagged_never_silent(clay):
     case = validate_case(clay)
     with pytest.raises(nl.NonConvergenceError, match="did not converge"):
-        nl.solve_validated(case, max_iterations=1, initial="linear")
+        nonlinear_solution(case, max_iterations=1, initial="linear")
     with pytest.warns(nl.NonConvergenceWarning):
-        s = nl.solve_validated(case, max_iterations=1, initial="linear", on_failure="flag")
+        s = nonlinear_solution(case, max_iterations=1, initial="linear", on_failure="flag")
     assert not s.converged.all() and np.all(np.isfinite(s.F))
 
 
@@ -246,7 +251,7 @@ def test_statistical_linearization_is_independent_of_the_grid(clay):
         for n in (501, 4001):
             c = copy.deepcopy(clay)
             c["frequency"]["points"] = n
-            res[lin, n] = nl.solve_validated(validate_case(c), linearization=lin)
+            res[lin, n] = nonlinear_solution(validate_case(c), linearization=lin)
     s1, s2 = res["statistical", 501], res["statistical", 4001]
     assert_allclose(s1.frequency, s2.frequency[::8], rtol=1e-13)
     assert_allclose(s1.info["F_statistical"], s2.info["F_statistical"], rtol=1e-4)
@@ -261,7 +266,7 @@ def test_statistical_linearization_is_independent_of_the_grid(clay):
 
 
 def test_bin_width_study_numbers(clay):
-    r = nl.bin_width_study(clay, points=(250, 1000, 4000))
+    r = bin_width_study(clay, points=(250, 1000, 4000))
     assert_allclose([r["f_bounce"], r["f_hop"]], [1.2804, 9.4643], rtol=1e-3)
     pb, st = r["per_bin"], r["statistical"]
     assert_allclose(st["eta_equivalent"], st["eta_equivalent"][[0]].repeat(3, 0), rtol=1e-4)
@@ -280,7 +285,7 @@ def test_bin_width_study_numbers(clay):
 def test_solve_case_dataset_variables_and_netcdf_round_trip(clay, tmp_path):
     c = copy.deepcopy(clay)
     c["frequency"]["points"] = 64
-    ds = nl.solve_case(c)
+    ds = nonlinear_stage(c)
     lin = linear_solve_case(c)
     for name in ("K_soil", "K_veh", "K_sys", "F", "Y_soil", "Y_veh", "Y_unsprung", "Y_sprung",
                  "Y_c", "z", "S_FF", "S_soil", "S_zz", "z_rms", "z_rms_df", "z_rms_domega"):
@@ -303,7 +308,7 @@ def test_bad_rheology_raises_value_error_naming_the_key(clay, key, value, match)
     c = copy.deepcopy(clay)
     c["rheology"][key] = value
     with pytest.raises(ValueError, match=match):
-        nl.solve_case(c)
+        nonlinear_stage(c)
     with pytest.raises(ValueError, match=match):  # the library functions check too
         nl.equivalent_damping(1.0, 1.0, **{**PARS, key: value})
 
@@ -312,13 +317,13 @@ def test_missing_rheology_raises_value_error_naming_the_key(clay):
     c = copy.deepcopy(clay)
     del c["rheology"]
     with pytest.raises(ValueError, match="rheology"):
-        nl.solve_case(c)
+        nonlinear_stage(c)
 
 
 def test_fig12_axes_and_curves(clay):
     c = copy.deepcopy(clay)
     c["frequency"]["points"] = 200
-    fig = fig12(linear_solve_case(c), nl.solve_case(c))
+    fig = fig12(linear_solve_case(c), nonlinear_stage(c))
     ax = fig.axes[0]
     assert_allclose(ax.get_xlim(), (0.1, 1000.0))
     assert_allclose(ax.get_ylim(), (1e-15, 1e1))

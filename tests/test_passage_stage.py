@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from vsoil.datasets import passage_dataset, read_netcdf, write_netcdf
-from vsoil.recording import read_component, summarize, write_recording
+from vsoil.io.datasets import passage_dataset, read_netcdf, write_netcdf
+from vsoil.io.recording import read_component, summarize, write_recording
 from vsoil.timedomain import run_passage
 
 

@@ -22,9 +22,17 @@ import pytest
 rr = pytest.importorskip("rerun")
 from rerun.chunk import RrdReader  # noqa: E402
 
-from vsoil import cli, recording  # noqa: E402
-from vsoil.recording import (  # noqa: E402
-    BODY, CONTACT, DESCRIPTION, FIELD, RUT, SERIES_PATHS, WHEEL, WORLD,
+from vsoil import cli  # noqa: E402
+from vsoil.io import recording  # noqa: E402
+from vsoil.io.recording import (  # noqa: E402
+    BODY,
+    CONTACT,
+    DESCRIPTION,
+    FIELD,
+    RUT,
+    SERIES_PATHS,
+    WHEEL,
+    WORLD,
 )
 
 N_T, N_FRAMES, NX, NY = 400, 30, 20, 10
@@ -58,7 +66,7 @@ def rrd_twin(tmp_path_factory):
     """The same dataset written by another Python process (a second, independent run)."""
     path = tmp_path_factory.mktemp("rec") / "passage_twin.rrd"
     code = (
-        "import sys; from vsoil import recording as R; "
+        "import sys; from vsoil.io import recording as R; "
         f"R.write_recording(R.synthetic_passage({N_T}, {N_FRAMES}, {NX}, {NY}, seed=3), "
         f"sys.argv[1], exaggeration={EXAGGERATION})"
     )

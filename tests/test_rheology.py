@@ -290,8 +290,8 @@ def test_rheology_figures_build_headless(paper_history):
     import matplotlib
 
     matplotlib.use("Agg")
-    from vsoil.plots import rheology as pr
     from vsoil import seismic as se
+    from vsoil.plots import rheology as pr
 
     fig = pr.fig_a3(paper_history)
     ax = fig.axes[0]

@@ -229,7 +229,7 @@ def _values_equal(a, b):
 
 def _nc_differences(path_a, path_b):
     """Differences between two vsoil netCDF files: variables, dims, values (bitwise), attributes."""
-    from vsoil.datasets import read_netcdf
+    from vsoil.io.datasets import read_netcdf
 
     a, b = read_netcdf(path_a), read_netcdf(path_b)
     diffs = []
@@ -371,7 +371,7 @@ def resumed(tmp_path_factory):
          f"tmp files {at_kill['tmp']}, {at_kill['incomplete_markers']} incomplete markers, "
          f"lock left: {at_kill['locked']}")
     # which netCDF files at their final path are readable right after the kill (atomic writes)
-    from vsoil.datasets import read_netcdf
+    from vsoil.io.datasets import read_netcdf
 
     unreadable = []
     for rel in at_kill["outputs"]:

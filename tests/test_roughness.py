@@ -5,7 +5,11 @@ import pytest
 from numpy.testing import assert_allclose
 
 from vsoil.roughness import (
-    band_amplitude, critical_frequency, log_bin_widths, roughness_exponent, temporal_psd,
+    band_amplitude,
+    critical_frequency,
+    log_bin_widths,
+    roughness_exponent,
+    temporal_psd,
 )
 
 V, R = 5.56, 0.178

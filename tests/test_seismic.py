@@ -7,6 +7,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from vsoil import seismic as se
+from vsoil.io.readers import read_geophone_csv
 from vsoil.soil import rayleigh_speed
 
 C_R = float(rayleigh_speed(300.0, 60.0))  # soft clay, 57.16 m/s
@@ -86,14 +87,14 @@ def test_csv_round_trip(tmp_path):
         fh.write("time_s," + ",".join(f"offset_{x:g}m" for x in off) + "\n")
         for i in range(t.size):
             fh.write(f"{t[i]:.6f}," + ",".join(f"{r[i]:.10e}" for r in rec) + "\n")
-    t2, rec2, off2 = se.read_geophone_csv(path)
+    t2, rec2, off2 = read_geophone_csv(path)
     assert_allclose(off2, off)
     assert_allclose(t2, t, atol=1e-9)
     assert_allclose(rec2, rec, rtol=1e-9, atol=1e-20)
     bad = tmp_path / "bad.csv"
     bad.write_text("time_s,geo1\n0,1\n")
     with pytest.raises(ValueError, match="geo1"):
-        se.read_geophone_csv(bad)
+        read_geophone_csv(bad)
 
 
 def test_near_field_warning():

@@ -17,7 +17,8 @@ import pytest
 import yaml
 
 from vsoil import profile as pr
-from vsoil import rheology, sasw, seismic, soiltests
+from vsoil import rheology, sasw, seismic
+from vsoil.io.readers import read_geophone_csv, read_oedometer_csv, read_profile_csv
 from vsoil.soil import characterize, poisson_ratio, rayleigh_speed, rayleigh_speed_ratio
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -43,7 +44,7 @@ def eta_true(f):
 
 @pytest.fixture(scope="module")
 def shot():
-    return seismic.read_geophone_csv(SITE / "geophones.csv")
+    return read_geophone_csv(SITE / "geophones.csv")
 
 
 @pytest.fixture(scope="module")
@@ -55,7 +56,7 @@ def survey_nu(shot):
 
 @pytest.fixture(scope="module")
 def psd():
-    x, z = pr.read_profile_csv(SITE / "profile.csv")
+    x, z = read_profile_csv(SITE / "profile.csv")
     om, s = pr.profile_psd(x, z)
     return om, s, pr.welch_dof(x.size)
 
@@ -246,7 +247,7 @@ def test_log_bias_and_dof():
 
 
 def test_oedometer_fit_recovers_force_form_parameters():
-    curves = soiltests.read_oedometer_csv(SITE / "oedometer.csv")
+    curves = read_oedometer_csv(SITE / "oedometer.csv")
     assert sorted(c["phi"] for c in curves) == [20.0, 60.0, 180.0]
     fit = rheology.fit_oedometer(curves)
     assert fit.identifiable
@@ -267,7 +268,7 @@ def _write(tmp_path, text, name="p.csv"):
 
 
 def test_read_profile_csv_good_with_comments(tmp_path):
-    x, z = pr.read_profile_csv(_write(tmp_path, "# levelled 2024\n\n" + GOOD))
+    x, z = read_profile_csv(_write(tmp_path, "# levelled 2024\n\n" + GOOD))
     assert x.size == 40 and z[-1] == pytest.approx(0.039)
 
 
@@ -285,7 +286,7 @@ def test_read_profile_csv_good_with_comments(tmp_path):
 def test_read_profile_csv_errors(tmp_path, text, match):
     p = _write(tmp_path, text)
     with pytest.raises(ValueError, match=match) as exc:
-        pr.read_profile_csv(p)
+        read_profile_csv(p)
     assert str(p) in str(exc.value)
 
 
@@ -329,7 +330,7 @@ def test_survey_errors(shot):
 def test_example_site_config_resolves_raw_inputs_to_the_generating_model():
     """config/sites/example.yaml: c_S from the SASW survey with the refraction c_P, C_sp and N
     from the profile, as the pipeline sees them (vsoil.config -> vsoil.site)."""
-    from vsoil.config import load_study
+    from vsoil.study.config import load_study
 
     case = load_study(ROOT / "config" / "sites" / "example.yaml")["cases"]["site_truck"]
     d = case["derived"]

@@ -5,8 +5,12 @@ import pytest
 from numpy.testing import assert_allclose
 
 from vsoil.soil import (
-    characterize, compaction_strain_proctor, poisson_ratio, rayleigh_speed,
-    rayleigh_speed_ratio, rayleigh_speed_viktorov,
+    characterize,
+    compaction_strain_proctor,
+    poisson_ratio,
+    rayleigh_speed,
+    rayleigh_speed_ratio,
+    rayleigh_speed_viktorov,
 )
 
 CLAY = dict(water_content=25, dry_unit_weight=10, max_dry_unit_weight=17, c_p=300, c_s=60)

@@ -7,9 +7,10 @@ stated parameters (a_F = 1e-3 1/N, B_F = 2.2e-6, m = 0.5; seismic m = 0.5).
 import numpy as np
 import pytest
 
-from vsoil.linear import characterize_case
-from vsoil.soiltests import read_oedometer_csv, run_soil_tests
 from tests.conftest import ROOT
+from vsoil.io.readers import read_oedometer_csv
+from vsoil.study.soiltests import run_soil_tests
+from vsoil.study.stages import characterize_case
 
 
 @pytest.fixture(scope="module")

@@ -10,10 +10,10 @@ import yaml
 from numpy.testing import assert_allclose
 
 from tests.conftest import ROOT
-from vsoil.config import ConfigError, load_yaml, validate_study
-from vsoil.datasets import read_netcdf, sweep_dataset
-from vsoil.linear import solve_validated
-from vsoil.sweep import expand_sweep, summarize_point
+from vsoil.io.datasets import read_netcdf, sweep_dataset
+from vsoil.study.config import ConfigError, load_yaml, validate_study
+from vsoil.study.stages import linear_solution
+from vsoil.study.sweep import expand_sweep, summarize_point
 
 FLEET = ROOT / "config" / "sweeps" / "fleet.yaml"
 
@@ -47,7 +47,7 @@ def test_bad_sweep_is_rejected_naming_the_entry():
 def test_point_summary_equals_the_linear_solve(fleet):
     coords, case = expand_sweep(fleet)["loam__light__empty__v5p56"]
     summary = summarize_point(case, [5.0, 25.0])
-    assert_allclose(summary["z_rms"], solve_validated(case).z_rms_df, rtol=1e-12)
+    assert_allclose(summary["z_rms"], linear_solution(case).z_rms_df, rtol=1e-12)
     assert summary["ppv"].shape == (2,) and summary["ppv"][0] > summary["ppv"][1] > 0
     assert summary["a_w"] > 0 and summary["F_rms"] > 0
 

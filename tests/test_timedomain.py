@@ -9,7 +9,8 @@ from numpy.testing import assert_allclose
 from scipy import integrate, signal
 
 from vsoil import timedomain as td
-from vsoil.linear import characterize_case, solve
+from vsoil.linear import solve
+from vsoil.study.stages import characterize_case
 from vsoil.vehicle import vehicle_from_config
 
 CLAY = dict(c_p=300.0, c_s=60.0, rho=1275.51, radius=0.178)
@@ -328,7 +329,7 @@ def test_wayside_field_matches_direct_sum(ref):
 
 
 def test_passage_dataset_variables_and_units(ref, short_profile):
-    from vsoil.datasets import PASSAGE_VARIABLES, passage_dataset
+    from vsoil.io.datasets import PASSAGE_VARIABLES, passage_dataset
 
     ff = td.ifft_passage(ref, length=0, dx=0, seed=0, profile=short_profile)
     ds = passage_dataset(ff, ref)

@@ -9,8 +9,12 @@ import pytest
 from numpy.testing import assert_allclose
 
 from vsoil.vehicle import (
-    Vehicle, quarter_car_stiffness, suspension_damping, suspension_stiffness,
-    unsuspended_tire_stiffness, vehicle_from_config,
+    Vehicle,
+    quarter_car_stiffness,
+    suspension_damping,
+    suspension_stiffness,
+    unsuspended_tire_stiffness,
+    vehicle_from_config,
 )
 
 PAPER = dict(model="quarter_car", sprung_mass=3600.0, unsprung_mass=400.0,

@@ -7,9 +7,9 @@ import pytest
 from numpy.testing import assert_allclose
 
 from vsoil import farfield
-from vsoil.datasets import read_netcdf, wayside_dataset, write_netcdf
-from vsoil.linear import characterize_case, solve_validated
-from vsoil.wayside import wayside_case
+from vsoil.io.datasets import read_netcdf, wayside_dataset, write_netcdf
+from vsoil.study.stages import characterize_case, linear_solution
+from vsoil.study.wayside import wayside_case
 
 
 @pytest.fixture(scope="module")
@@ -18,7 +18,7 @@ def small(paper_study):
     case["frequency"]["points"] = 400
     case["wayside"].update(x={"min": -20.0, "max": 20.0, "points": 21},
                            y={"min": 2.0, "max": 20.0, "points": 10})
-    sol = solve_validated(case)
+    sol = linear_solution(case)
     soil = characterize_case(case)
     return case, sol, soil, wayside_case(case, sol.frequency, sol.psd(sol.F), soil)
 

@@ -70,7 +70,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def cmd_review(args) -> int:
-    from vsoil import recording
+    from vsoil.io import recording
 
     try:
         summary = recording.summarize(args.recording)

@@ -1109,3 +1109,19 @@ def doppler_check(distance, frequency, force_spectrum, *, speed, c_p, c_s, rho, 
         energy_ratio=float(np.trapezoid(vd, xv) / np.trapezoid(vq, xv)),
         max_instantaneous_deviation=float(np.max(np.abs(np.sqrt(vd / vq) - 1.0))),
     )
+
+
+def dominant_velocity_frequency(frequency, force_psd, distance, *, c_p, c_s, rho, eta, points=160):
+    """Frequency [Hz] of the largest velocity PSD omega^2 |G|^2 S_FF at each distance.
+
+    Evaluated on ``points`` log-spaced frequencies (S_FF interpolated log-log), enough
+    to place the peak within a 1/3-octave band for the DIN 4150-3 frequency ranges.
+    """
+    f_eval = np.geomspace(frequency[0], frequency[-1], points)
+    force_psd = np.exp(np.interp(np.log(f_eval), np.log(frequency), np.log(np.maximum(force_psd, 1e-300))))
+    frequency = f_eval
+    r, f = np.meshgrid(np.asarray(distance, float), frequency, indexing="ij")
+    g = hybrid_point_load(r, f, c_p=c_p, c_s=c_s, rho=rho)
+    damp = np.exp(-eta * 2 * np.pi * f / rayleigh_speed(c_p, c_s) * r / 2.0) if eta else 1.0
+    s_v = (2 * np.pi * f) ** 2 * np.abs(g * damp) ** 2 * force_psd
+    return frequency[np.argmax(s_v, axis=1)]

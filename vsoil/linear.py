@@ -12,9 +12,8 @@ Two representations are carried side by side:
   Y = sqrt(2 Delta f S_YY) (eq 23) for the grid's own band widths Delta f (the
   paper never states Delta f; the figures depend on it, z_rms does not).
 
-``solve_case`` is the entry point taking one config case; it packs the
-result as an ``xarray.Dataset`` through :mod:`vsoil.datasets` (imported
-lazily, so this module itself stays numpy-only).
+Arrays and small dataclasses in and out (numpy only); the case-level stage that
+reads a config case and packs a dataset is :func:`vsoil.study.stages.linear_stage`.
 """
 
 from __future__ import annotations
@@ -24,9 +23,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import halfspace, roughness
-from .config import case_frequencies, validate_case
-from .soil import characterize
-from .vehicle import vehicle_from_config
 
 
 def system_stiffness(K_soil, K_veh):
@@ -167,38 +163,3 @@ def solve(frequency, *, soil, vehicle, radius, speed, roughness_params, sinkage_
     )
 
 
-def characterize_case(case):
-    """Soil properties of a validated case (eqs 1-9)."""
-    s = case["soil"]
-    return characterize(
-        water_content=s["water_content"], dry_unit_weight=s["dry_unit_weight"],
-        max_dry_unit_weight=s["max_dry_unit_weight"], c_p=s["c_p"], c_s=s["c_s"],
-        density_reading=s["density_reading"], specific_energy=s["specific_energy"],
-        allow_negative_poisson=s["allow_negative_poisson"],
-    )
-
-
-def solve_validated(case, soil=None, receptance_method="fast"):
-    """:func:`solve` for a case already passed through :func:`vsoil.config.validate_case`."""
-    soil = characterize_case(case) if soil is None else soil
-    return solve(
-        case_frequencies(case), soil=soil, vehicle=vehicle_from_config(case["vehicle"]),
-        radius=case["contact_radius"], speed=case["speed"], roughness_params=case["roughness"],
-        sinkage_band=case["sinkage_band"], receptance_method=receptance_method,
-    )
-
-
-def solve_case(case, *, soil=None, receptance_method="fast"):
-    """Solve one config case and return an ``xarray.Dataset`` over ``frequency`` [Hz].
-
-    ``case`` has the structure of one entry under ``cases:`` in the config; it is
-    validated first (``ValueError`` naming the key on bad input). The dataset
-    holds the complex band amplitudes ``K_soil, K_veh, K_sys, F, Y_soil, Y_veh,
-    Y_unsprung, Y_sprung, Y_c, z``, the PSDs and the scalar ``z_rms`` [m] in the
-    case's ``sinkage_convention`` (both conventions are stored too).
-    """
-    from .datasets import linear_dataset
-
-    case = validate_case(case)
-    solution = solve_validated(case, soil=soil, receptance_method=receptance_method)
-    return linear_dataset(solution, case, soil if soil is not None else characterize_case(case))

@@ -40,7 +40,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq, least_squares
 
-from ._checks import positive_scalar as _positive_scalar
+from .checks import positive_scalar as _positive_scalar
 from .soil import compaction_strain_proctor  # noqa: F401  (re-exported for fit targets)
 
 #: Hammer mass of the modified Proctor test [kg] ([1] App. A).
@@ -52,6 +52,9 @@ PROCTOR_MOULD_DIAMETER = 0.1016
 PROCTOR_MOULD_HEIGHT = 0.1164
 #: End of the time axis of Fig. A3 [s].
 FIG_A3_TIME = 0.014
+
+#: The Fig. A2 scheme as printed, and forward Euler with y_e' solved at each step.
+EULER_SCHEMES = ("euler", "euler_implicit")
 
 
 # --------------------------------------------------------------------------- checks

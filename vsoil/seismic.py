@@ -22,15 +22,13 @@ All quantities SI; spectra one-sided, per the frequency coordinate [Hz].
 
 from __future__ import annotations
 
-import csv
 import math
-import re
 import warnings
 from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import positive_scalar as _positive_scalar
+from .checks import positive_scalar as _positive_scalar
 
 #: Minimum number of samples in a geophone record.
 MIN_RECORD_SAMPLES = 16
@@ -472,63 +470,3 @@ def spectra_from_records(t, records, offsets, *, window="tukey", tukey_alpha=0.1
     return np.fft.rfftfreq(nfft, dt), spec, offsets
 
 
-_OFFSET_RE = re.compile(r"^offset_([-+0-9.eE]+)m$")
-
-
-def read_geophone_csv(path):
-    r"""Read geophone records from the project CSV format.
-
-    Format (documented in ``docs/rheology.md``): optional comment lines starting
-    with ``#``; a header ``time_s,offset_<x>m,offset_<x>m,...`` where ``<x>`` is the
-    source distance in metres (e.g. ``offset_2.5m``); then one row per sample with
-    the time [s] and the vertical particle velocity [m/s] at each receiver.
-
-    Parameters
-    ----------
-    path : str or path-like
-
-    Returns
-    -------
-    t : numpy.ndarray
-        Time [s].
-    records : numpy.ndarray
-        Shape ``(n_receivers, n_samples)`` [m/s].
-    offsets : numpy.ndarray
-        Distances [m].
-    """
-    with open(path, newline="") as fh:
-        rows = [r for r in csv.reader(line for line in fh if not line.lstrip().startswith("#"))
-                if r and any(c.strip() for c in r)]
-    if not rows:
-        raise ValueError(f"{path}: empty geophone CSV")
-    header = [h.strip() for h in rows[0]]
-    if header[0] != "time_s":
-        raise ValueError(f"{path}: first column must be 'time_s', got {header[0]!r}")
-    if len(header) < 2:
-        raise ValueError(f"{path}: no receiver columns 'offset_<x>m'")
-    offsets = []
-    for h in header[1:]:
-        mt = _OFFSET_RE.match(h)
-        if not mt:
-            raise ValueError(f"{path}: column {h!r} is not of the form 'offset_<x>m'")
-        offsets.append(float(mt.group(1)))
-    for i, r in enumerate(rows[1:], start=2):
-        if len(r) != len(header):
-            raise ValueError(f"{path}: data row {i - 1}: rows must have {len(header)} columns, got {len(r)}")
-    try:
-        data = np.array([[float(c) for c in r] for r in rows[1:]], dtype=float)
-    except ValueError as exc:
-        raise ValueError(f"{path}: non-numeric value ({exc})")
-    if data.size == 0:
-        raise ValueError(f"{path}: header only, no samples")
-    if data.ndim != 2 or data.shape[1] != len(header):
-        raise ValueError(f"{path}: rows must have {len(header)} columns")
-    t = data[:, 0]
-    records = data[:, 1:].T
-    if not np.all(np.isfinite(data)):
-        raise ValueError(f"{path}: contains NaN or inf")
-    offsets = np.array(offsets)
-    if np.any(offsets <= 0):
-        raise ValueError(f"{path}: offsets must be > 0 m")
-    uniform_time_step(t)
-    return t, records, offsets

@@ -56,8 +56,8 @@ import numpy as np
 from scipy import integrate, special
 from scipy.interpolate import CubicSpline
 
-from ._checks import positive_scalar
 from . import halfspace, roughness
+from .checks import positive_scalar
 
 __all__ = [
     "RoughnessProfile",
@@ -919,8 +919,8 @@ class PassageResult:
 
 
 def _case_parts(case):
-    from .config import validate_case
-    from .linear import characterize_case
+    from .study.config import validate_case
+    from .study.stages import characterize_case
     from .vehicle import vehicle_from_config
 
     if not isinstance(case, dict):
@@ -1526,7 +1526,7 @@ def run_passage(case):
     the sprung mass (:func:`vsoil.assessment.ride_assessment`, Wk weighting).
     """
     from .assessment import ride_assessment
-    from .linear import characterize_case
+    from .study.stages import characterize_case
 
     p = case["passage"]
     rheo = case.get("rheology")

@@ -2,12 +2,13 @@
 # `configfile:` directive would be deep-merged under a site config and leak the
 # paper's cases into it), then validate it with vsoil's JSON schema and physics
 # checks before any job is scheduled.
+import functools
 import json
 import sys
 from pathlib import Path
 
-from vsoil.config import ConfigError, load_yaml, validate_study
-from vsoil.sweep import expand_sweep
+from vsoil.study.config import ConfigError, load_yaml, validate_study
+from vsoil.study.sweep import expand_sweep
 
 DEFAULT_CONFIG = "config/config.yaml"
 
@@ -58,12 +59,54 @@ def figure_specs():
     return specs
 
 
-VSOIL_DIR = Path(workflow.basedir) / "vsoil"
+ROOT_DIR = Path(workflow.basedir)
+SCRIPTS_DIR = ROOT_DIR / "workflow" / "scripts"
 
 
-def code(*modules):
-    """The vsoil modules a rule runs, as inputs, so that editing the physics reruns it."""
-    return [str(VSOIL_DIR / m) for m in ("config.py", "datasets.py", *modules)]
+def _module_file(name):
+    """The source file of the vsoil module ``name`` (dotted), or None if it is not one."""
+    base = ROOT_DIR.joinpath(*name.split("."))
+    for path in (base.with_suffix(".py"), base / "__init__.py"):
+        if path.is_file():
+            return path
+    return None
+
+
+def _imported_modules(path, package):
+    """Dotted names of the vsoil modules imported anywhere in ``path`` (lazy imports included)."""
+    import ast
+
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            names.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                parts = package.split(".")
+                base = ".".join(parts[: len(parts) - node.level + 1])
+                mod = f"{base}.{node.module}" if node.module else base
+            else:
+                mod = node.module
+            names.add(mod)
+            names.update(f"{mod}.{a.name}" for a in node.names)
+    return {n for n in names if n == "vsoil" or n.startswith("vsoil.")}
+
+
+@functools.cache
+def code(script):
+    """The vsoil source files a workflow script runs (its import graph, followed through vsoil),
+    as rule inputs, so that editing a module reruns exactly the rules that use it."""
+    seen, todo = set(), [(SCRIPTS_DIR / script, "")]
+    while todo:
+        path, package = todo.pop()
+        for name in _imported_modules(path, package):
+            file = _module_file(name)
+            if file is None or file in seen:
+                continue
+            seen.add(file)
+            pkg = name if file.name == "__init__.py" else name.rpartition(".")[0]
+            todo.append((file, pkg))
+    return sorted(str(p) for p in seen)
 
 
 def figure_inputs(wildcards):

@@ -3,7 +3,7 @@
 
 rule characterize:
     input:
-        code=code("soil.py", "linear.py"),
+        code=code("characterize.py"),
     output:
         f"{RESULTS}/{{case}}/soil.nc",
     params:
@@ -17,7 +17,7 @@ rule characterize:
 rule linear:
     input:
         soil=f"{RESULTS}/{{case}}/soil.nc",
-        code=code("soil.py", "halfspace.py", "vehicle.py", "roughness.py", "linear.py"),
+        code=code("linear.py"),
     output:
         f"{RESULTS}/{{case}}/linear.nc",
     params:

@@ -5,7 +5,7 @@ rule nonlinear:
     input:
         linear=f"{RESULTS}/{{case}}/linear.nc",
         rheology=rheology_output,
-        code=code("nonlinear.py", "soil.py", "halfspace.py", "vehicle.py", "roughness.py", "linear.py"),
+        code=code("nonlinear.py"),
     output:
         f"{RESULTS}/{{case}}/nonlinear.nc",
     params:
@@ -20,7 +20,7 @@ rule fig12:
     input:
         linear=f"{RESULTS}/{{case}}/linear.nc",
         nonlinear=f"{RESULTS}/{{case}}/nonlinear.nc",
-        code=code("plots/nonlinear.py"),
+        code=code("fig12.py"),
     output:
         report(f"{REPORTS}/{{case}}/fig12.png", caption="../report/fig12.rst", category="Non-linear model",
                subcategory="{case}"),
@@ -33,7 +33,7 @@ rule fig12:
 rule bin_width:
     input:
         nonlinear=f"{RESULTS}/{{case}}/nonlinear.nc",
-        code=code("nonlinear.py", "plots/nonlinear.py"),
+        code=code("bin_width.py"),
     output:
         table=report(f"{REPORTS}/{{case}}/bin_width.csv", caption="../report/bin_width.rst",
                      category="Non-linear model", subcategory="{case}"),

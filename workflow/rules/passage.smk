@@ -5,8 +5,7 @@ rule passage:
     input:
         linear=f"{RESULTS}/{{case}}/linear.nc",
         rheology=rheology_output,
-        code=code("timedomain.py", "assessment.py", "farfield.py", "halfspace.py", "vehicle.py",
-                  "roughness.py", "linear.py"),
+        code=code("passage.py"),
     output:
         f"{RESULTS}/{{case}}/passage.nc",
     params:
@@ -20,7 +19,7 @@ rule passage:
 rule passage_figure:
     input:
         data=f"{RESULTS}/{{case}}/passage.nc",
-        code=code("plots/passage.py"),
+        code=code("passage_figure.py"),
     output:
         report(f"{REPORTS}/{{case}}/passage.png", caption="../report/passage.rst",
                category="Time-domain passage", subcategory="{case}"),
@@ -45,7 +44,7 @@ rule recording:
 rule screenshot:
     input:
         recording=f"{RESULTS}/{{case}}/passage.rrd",
-        code=code("recording.py", "plots/passage.py"),
+        code=code("screenshot.py"),
     output:
         report(f"{REPORTS}/{{case}}/recording.png", caption="../report/recording.rst",
                category="Time-domain passage", subcategory="{case}"),

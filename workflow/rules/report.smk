@@ -4,7 +4,7 @@
 rule figure:
     input:
         data=figure_inputs,
-        code=code("plots/linear.py"),
+        code=code("figure.py"),
     output:
         report(
             f"{REPORTS}/{{fig}}.png",
@@ -26,7 +26,7 @@ rule claims:
         rheology=claims_rheology_input,
         nonlinear=claims_nonlinear_input,
         wayside=claims_wayside_input,
-        code=code("claims.py", "soil.py", "halfspace.py", "vehicle.py", "roughness.py", "linear.py"),
+        code=code("claims.py"),
     output:
         md=f"{REPORTS}/claims.md",
         csv=report(f"{REPORTS}/claims.csv", caption="../report/claims.rst", category="Claims"),
@@ -41,7 +41,7 @@ rule claims:
 
 rule provenance:
     input:
-        code=code(),
+        code=code("provenance.py"),
     output:
         config=report(f"{REPORTS}/config_used.yaml", caption="../report/provenance.rst", category="Provenance"),
         versions=report(f"{REPORTS}/software_versions.txt", caption="../report/provenance.rst",

@@ -5,7 +5,7 @@ rule rheology:
     input:
         soil=f"{RESULTS}/{{case}}/soil.nc",
         tests=rheology_test_files,
-        code=code("rheology.py", "seismic.py", "soiltests.py", "soil.py", "linear.py"),
+        code=code("rheology.py"),
     output:
         f"{RESULTS}/{{case}}/rheology.nc",
     params:
@@ -20,7 +20,7 @@ rule rheology:
 rule rheology_figure:
     input:
         data=f"{RESULTS}/{{case}}/rheology.nc",
-        code=code("plots/rheology.py"),
+        code=code("rheology_figure.py"),
     output:
         report(
             f"{REPORTS}/{{case}}/rheology_{{kind}}.png",

@@ -3,8 +3,7 @@
 
 rule sweep_point:
     input:
-        code=code("sweep.py", "linear.py", "farfield.py", "assessment.py", "halfspace.py", "vehicle.py",
-                  "roughness.py", "soil.py"),
+        code=code("sweep_point.py"),
     output:
         f"{RESULTS}/sweep/{{point}}.json",
     params:
@@ -20,7 +19,7 @@ rule sweep_point:
 rule sweep_gather:
     input:
         points=expand(f"{RESULTS}/sweep/{{point}}.json", point=SWEEP),
-        code=code("sweep.py"),
+        code=code("sweep_gather.py"),
     output:
         f"{RESULTS}/sweep.nc",
     params:
@@ -34,7 +33,7 @@ rule sweep_gather:
 rule sweep_figure:
     input:
         data=f"{RESULTS}/sweep.nc",
-        code=code("plots/sweep.py"),
+        code=code("sweep_figure.py"),
     output:
         report(f"{REPORTS}/sweep.png", caption="../report/sweep.rst", category="Sweep"),
     log:

@@ -4,7 +4,7 @@
 rule wayside:
     input:
         linear=f"{RESULTS}/{{case}}/linear.nc",
-        code=code("wayside.py", "farfield.py", "assessment.py", "soil.py", "linear.py"),
+        code=code("wayside.py"),
     output:
         f"{RESULTS}/{{case}}/wayside.nc",
     params:
@@ -18,7 +18,7 @@ rule wayside:
 rule wayside_figure:
     input:
         data=f"{RESULTS}/{{case}}/wayside.nc",
-        code=code("plots/wayside.py"),
+        code=code("wayside_figure.py"),
     output:
         report(f"{REPORTS}/{{case}}/wayside_{{wkind}}.png", caption="../report/wayside.rst",
                category="Wayside vibration (Section 4)", subcategory="{case}"),

@@ -1,1 +1,1 @@
-../../vsoil/schemas/config.schema.yaml
+../../vsoil/study/schemas/config.schema.yaml

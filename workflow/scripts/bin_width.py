@@ -4,9 +4,9 @@ import csv
 import json
 import logging
 
-from vsoil.nonlinear import bin_width_rows, bin_width_study
 from vsoil.plots.linear import save
 from vsoil.plots.nonlinear import fig_bin_width
+from vsoil.study.stages import bin_width_rows, bin_width_study
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
 study = bin_width_study(json.loads(snakemake.params.case))

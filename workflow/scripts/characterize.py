@@ -3,8 +3,8 @@
 import json
 import logging
 
-from vsoil.datasets import soil_dataset, write_netcdf
-from vsoil.linear import characterize_case
+from vsoil.io.datasets import soil_dataset, write_netcdf
+from vsoil.study.stages import characterize_case
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
 case = json.loads(snakemake.params.case)

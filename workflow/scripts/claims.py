@@ -4,8 +4,14 @@ import csv
 import json
 import logging
 
-from vsoil.claims import linear_claims, nonlinear_claims, rheology_claims, wayside_claims, write_claims
-from vsoil.datasets import read_netcdf
+from vsoil.io.datasets import read_netcdf
+from vsoil.paper.claims import (
+    linear_claims,
+    nonlinear_claims,
+    rheology_claims,
+    wayside_claims,
+    write_claims,
+)
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
 roles = json.loads(snakemake.params.claims)

@@ -2,7 +2,7 @@
 
 import logging
 
-from vsoil.datasets import read_netcdf
+from vsoil.io.datasets import read_netcdf
 from vsoil.plots.linear import save
 from vsoil.plots.nonlinear import fig12
 

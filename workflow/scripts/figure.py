@@ -3,7 +3,7 @@
 import json
 import logging
 
-from vsoil.datasets import read_netcdf
+from vsoil.io.datasets import read_netcdf
 from vsoil.plots import linear as plots
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")

@@ -4,14 +4,14 @@ import json
 import logging
 import time
 
-from vsoil.datasets import linear_dataset, write_netcdf
-from vsoil.linear import characterize_case, solve_validated
+from vsoil.io.datasets import linear_dataset, write_netcdf
+from vsoil.study.stages import characterize_case, linear_solution
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
 case = json.loads(snakemake.params.case)
 soil = characterize_case(case)
 t0 = time.perf_counter()
-solution = solve_validated(case, soil=soil)
+solution = linear_solution(case, soil=soil)
 logging.info("solved %d frequencies in %.3f s; z_rms = %.4g m (df), %.4g m (domega)",
              solution.frequency.size, time.perf_counter() - t0, solution.z_rms_df,
              solution.z_rms_domega)

@@ -4,15 +4,14 @@ import json
 import logging
 import time
 
-from vsoil.datasets import nonlinear_dataset, write_netcdf
-from vsoil.linear import characterize_case
-from vsoil.nonlinear import solve_validated
+from vsoil.io.datasets import nonlinear_dataset, write_netcdf
+from vsoil.study.stages import characterize_case, nonlinear_solution
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
 case = json.loads(snakemake.params.case)
 soil = characterize_case(case)
 t0 = time.perf_counter()
-solution = solve_validated(case, soil=soil)
+solution = nonlinear_solution(case, soil=soil)
 ds = nonlinear_dataset(solution, case, soil)
 logging.info("%s: %d/%d frequencies converged, iterations min/median/max %d/%d/%d, %.2f s",
              case["linearization"], int(ds["n_converged"]), ds.sizes["frequency"],

@@ -4,7 +4,7 @@ import json
 import logging
 import time
 
-from vsoil.datasets import passage_dataset, write_netcdf
+from vsoil.io.datasets import passage_dataset, write_netcdf
 from vsoil.timedomain import run_passage
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")

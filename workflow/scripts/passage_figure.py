@@ -1,6 +1,6 @@
 """Figure of the passage: rut, sinkage, contact force, ride."""
 
-from vsoil.datasets import read_netcdf
+from vsoil.io.datasets import read_netcdf
 from vsoil.plots.linear import save
 from vsoil.plots.passage import passage_overview
 

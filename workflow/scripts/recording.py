@@ -3,8 +3,8 @@
 import logging
 from pathlib import Path
 
-from vsoil.datasets import read_netcdf
-from vsoil.recording import summarize, write_recording
+from vsoil.io.datasets import read_netcdf
+from vsoil.io.recording import summarize, write_recording
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
 write_recording(read_netcdf(snakemake.input.data), snakemake.output[0])

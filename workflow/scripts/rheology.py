@@ -5,9 +5,9 @@ import logging
 import warnings
 from pathlib import Path
 
-from vsoil.datasets import rheology_dataset, write_netcdf
-from vsoil.linear import characterize_case
-from vsoil.soiltests import run_soil_tests
+from vsoil.io.datasets import rheology_dataset, write_netcdf
+from vsoil.study.soiltests import run_soil_tests
+from vsoil.study.stages import characterize_case
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
 logging.captureWarnings(True)

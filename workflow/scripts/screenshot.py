@@ -2,9 +2,9 @@
 
 import logging
 
+from vsoil.io.recording import RendererUnavailable, render_screenshot
 from vsoil.plots.linear import save
 from vsoil.plots.passage import no_renderer
-from vsoil.recording import RendererUnavailable, render_screenshot
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
 try:

@@ -1,6 +1,6 @@
 """Summary figure of the sweep."""
 
-from vsoil.datasets import read_netcdf
+from vsoil.io.datasets import read_netcdf
 from vsoil.plots.linear import save
 from vsoil.plots.sweep import sweep_summary
 

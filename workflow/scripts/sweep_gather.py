@@ -3,7 +3,7 @@
 import json
 import logging
 
-from vsoil.datasets import sweep_dataset, write_netcdf
+from vsoil.io.datasets import sweep_dataset, write_netcdf
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
 points = []

@@ -4,7 +4,7 @@ import json
 import logging
 from pathlib import Path
 
-from vsoil.sweep import summarize_point
+from vsoil.study.sweep import summarize_point
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
 summary = summarize_point(json.loads(snakemake.params.case), snakemake.params.distances)

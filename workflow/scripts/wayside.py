@@ -4,9 +4,9 @@ import json
 import logging
 import time
 
-from vsoil.datasets import read_netcdf, wayside_dataset, write_netcdf
-from vsoil.linear import characterize_case
-from vsoil.wayside import wayside_case
+from vsoil.io.datasets import read_netcdf, wayside_dataset, write_netcdf
+from vsoil.study.stages import characterize_case
+from vsoil.study.wayside import wayside_case
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
 case = json.loads(snakemake.params.case)

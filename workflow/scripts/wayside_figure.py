@@ -1,6 +1,6 @@
 """A wayside figure: the PPV map or the attenuation laws."""
 
-from vsoil.datasets import read_netcdf
+from vsoil.io.datasets import read_netcdf
 from vsoil.plots import wayside
 from vsoil.plots.linear import save
 

@@ -20,6 +20,8 @@ import xarray as xr
 
 import vsoil
 
+from ..rheology import EULER_SCHEMES
+
 # name -> (units, long_name, equation)
 LINEAR_VARIABLES = {
     "delta_f": ("Hz", "band width represented by each frequency point", "23"),
@@ -271,7 +273,6 @@ def rheology_dataset(result, case):
         scalar("proctor_final_strain", h.final_strain, "1", "settled compaction strain, case rheology", "A-1..A-9")
         scalar("proctor_strain_at_0_014s", h.strain_at_fig_a3_end, "1", "compaction strain at 0.014 s", "A-1..A-9")
         scalar("proctor_settle_time", h.settle_time, "s", "time when the compaction strain settled", "")
-        from .soiltests import EULER_SCHEMES
         coords["euler_dt"] = ("euler_dt", r.euler_dt, {"units": "s", "long_name": "Euler time step"})
         coords["scheme"] = ("scheme", list(EULER_SCHEMES), {"long_name": "time-stepping scheme"})
         data["euler_strain"] = (("scheme", "euler_dt"), r.euler_strain,
@@ -425,26 +426,34 @@ def passage_dataset(result, case, *, seed=None, field=None, ride=None):
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
+#: Sweep-point summary variables: name -> (units, long_name).
+SWEEP_SUMMARY = {
+    # name -> (units, long_name)
+    "z_rms": ("m", "rms dynamic sinkage, case convention (eq 33)"),
+    "z_rms_domega": ("m", "rms dynamic sinkage, literal eq (33)"),
+    "F_rms": ("N", "rms dynamic contact force over the solved band"),
+    "a_w": ("m s-2", "ISO 2631-1 Wk-weighted rms acceleration of the sprung mass, from its PSD"),
+}
+
+
 def sweep_dataset(points, distances):
     """Gather sweep-point summaries into one dataset over (site, vehicle, load, speed).
 
-    ``points`` is a list of ``(coords, summary)`` from :func:`vsoil.sweep.expand_sweep`
-    and :func:`vsoil.sweep.summarize_point`; missing combinations stay NaN.
+    ``points`` is a list of ``(coords, summary)`` from :func:`vsoil.study.sweep.expand_sweep`
+    and :func:`vsoil.study.sweep.summarize_point`; missing combinations stay NaN.
     """
-    from .sweep import SUMMARY
-
     dims = ("site", "vehicle", "load", "speed")
     axes = {d: sorted({c[d] for c, _ in points}, key=lambda v: (isinstance(v, str), v)) for d in dims}
     shape = tuple(len(axes[d]) for d in dims)
     index = {d: {v: i for i, v in enumerate(axes[d])} for d in dims}
-    data = {name: np.full(shape, np.nan) for name in SUMMARY}
+    data = {name: np.full(shape, np.nan) for name in SWEEP_SUMMARY}
     ppv = np.full(shape + (len(distances),), np.nan)
     for coords, summary in points:
         at = tuple(index[d][coords[d]] for d in dims)
-        for name in SUMMARY:
+        for name in SWEEP_SUMMARY:
             data[name][at] = summary[name]
         ppv[at] = summary["ppv"]
-    variables = {name: (dims, data[name], {"units": u, "long_name": ln}) for name, (u, ln) in SUMMARY.items()}
+    variables = {name: (dims, data[name], {"units": u, "long_name": ln}) for name, (u, ln) in SWEEP_SUMMARY.items()}
     variables["ppv"] = (dims + ("distance",), ppv, {"units": "m s-1", "long_name":
                         "wayside peak particle velocity over the passage at the receiver distance"})
     coords = {d: (d, axes[d]) for d in dims}

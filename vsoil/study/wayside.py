@@ -16,8 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import assessment, farfield
-from .soil import rayleigh_speed
+from .. import assessment, farfield
 
 
 @dataclass(frozen=True)
@@ -50,22 +49,6 @@ def _axis(spec):
     return np.linspace(spec["min"], spec["max"], int(spec["points"]))
 
 
-def dominant_velocity_frequency(frequency, force_psd, distance, *, c_p, c_s, rho, eta, points=160):
-    """Frequency [Hz] of the largest velocity PSD omega^2 |G|^2 S_FF at each distance.
-
-    Evaluated on ``points`` log-spaced frequencies (S_FF interpolated log-log), enough
-    to place the peak within a 1/3-octave band for the DIN 4150-3 frequency ranges.
-    """
-    f_eval = np.geomspace(frequency[0], frequency[-1], points)
-    force_psd = np.exp(np.interp(np.log(f_eval), np.log(frequency), np.log(np.maximum(force_psd, 1e-300))))
-    frequency = f_eval
-    r, f = np.meshgrid(np.asarray(distance, float), frequency, indexing="ij")
-    g = farfield.hybrid_point_load(r, f, c_p=c_p, c_s=c_s, rho=rho)
-    damp = np.exp(-eta * 2 * np.pi * f / rayleigh_speed(c_p, c_s) * r / 2.0) if eta else 1.0
-    s_v = (2 * np.pi * f) ** 2 * np.abs(g * damp) ** 2 * force_psd
-    return frequency[np.argmax(s_v, axis=1)]
-
-
 def wayside_case(case, frequency, force_psd, soil):
     """Wayside vibration of a validated case from its contact-force PSD [N^2/Hz] on ``frequency`` [Hz].
 
@@ -91,7 +74,7 @@ def wayside_case(case, frequency, force_psd, soil):
     eq47 = exact * farfield.eq47_amplitude_ratio(rr, ff, c_p=c_p, c_s=c_s, rho=rho,
                                                  radius=case["contact_radius"])
     dom = farfield.rayleigh_dominance_distance(float(soil.nu))
-    f_dom = dominant_velocity_frequency(f, s_ff, np.hypot(0.0, np.maximum(np.abs(y), case["contact_radius"])),
+    f_dom = farfield.dominant_velocity_frequency(f, s_ff, np.hypot(0.0, np.maximum(np.abs(y), case["contact_radius"])),
                                         c_p=c_p, c_s=c_s, rho=rho, eta=eta)
     f_dom = np.clip(f_dom, 1.0, 100.0)
     guide = assessment.din4150_3_guideline(f_dom, w["building_class"])  # mm/s, per y

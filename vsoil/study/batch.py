@@ -39,11 +39,11 @@ from functools import lru_cache
 import numpy as np
 from scipy import interpolate, special
 
-from . import halfspace
+from .. import halfspace
+from ..roughness import CONTACT_FILTERS, log_bin_widths
+from ..vehicle import MODELS, vehicle_from_config
 from .config import case_frequencies, validate_case
-from .linear import characterize_case
-from .roughness import CONTACT_FILTERS, log_bin_widths
-from .vehicle import MODELS, vehicle_from_config
+from .stages import characterize_case
 
 __all__ = [
     "SPECTRA",

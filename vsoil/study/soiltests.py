@@ -12,43 +12,14 @@ header ``phi_N_per_s,t_s,x_m``; displacement-controlled, header
 
 from __future__ import annotations
 
-import csv
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from . import rheology, seismic
-from .soil import compaction_strain_proctor
-
-#: The Fig. A2 scheme as printed, and forward Euler with y_e' solved at each step.
-EULER_SCHEMES = ("euler", "euler_implicit")
-OEDOMETER_HEADERS = {"force": ("phi_N_per_s", "t_s", "x_m"), "displacement": ("psi_m_per_s", "F_N", "x_m")}
-
-
-def read_oedometer_csv(path, kind="force"):
-    """Read oedometer curves (format in the module docstring) as :func:`rheology.fit_oedometer` input."""
-    if kind not in OEDOMETER_HEADERS:
-        raise ValueError(f"{path}: kind must be 'force' or 'displacement', got {kind!r}")
-    with open(path, newline="") as fh:
-        rows = [r for r in csv.reader(line for line in fh if not line.lstrip().startswith("#")) if r]
-    if not rows:
-        raise ValueError(f"{path}: empty oedometer CSV")
-    header = tuple(h.strip() for h in rows[0])
-    if header != OEDOMETER_HEADERS[kind]:
-        raise ValueError(f"{path}: header must be {','.join(OEDOMETER_HEADERS[kind])} for a "
-                         f"{kind}-controlled test, got {','.join(header)}")
-    try:
-        data = np.array([[float(c) for c in r] for r in rows[1:]], dtype=float)
-    except ValueError as exc:
-        raise ValueError(f"{path}: non-numeric value ({exc})") from None
-    if data.ndim != 2 or data.shape[0] == 0 or data.shape[1] != 3:
-        raise ValueError(f"{path}: expected rows of 3 numbers after the header")
-    if not np.all(np.isfinite(data)):
-        raise ValueError(f"{path}: contains NaN or inf")
-    rate, ind = ("phi", "t") if kind == "force" else ("psi", "F")
-    return [{rate: r, ind: data[data[:, 0] == r, 1], "x": data[data[:, 0] == r, 2]}
-            for r in np.unique(data[:, 0])]
+from .. import rheology, seismic
+from ..io.readers import read_geophone_csv, read_oedometer_csv
+from ..soil import compaction_strain_proctor
 
 
 @dataclass(frozen=True)
@@ -100,7 +71,7 @@ def run_soil_tests(case, soil, *, base=Path(".")):
             e_strain = np.array([[
                 rheology.proctor_history(a=r["a"], B=r["B"], m=r["m"], D=D, method=scheme,
                                          dt=dt, t_end=t_stop).strain_at_fig_a3_end
-                for dt in e_dt] for scheme in EULER_SCHEMES
+                for dt in e_dt] for scheme in rheology.EULER_SCHEMES
             ])
     curves = ofit = None
     if "oedometer" in tests:
@@ -110,7 +81,7 @@ def run_soil_tests(case, soil, *, base=Path(".")):
     sres = offsets = None
     if "seismic" in tests:
         s = tests["seismic"]
-        t, records, off = seismic.read_geophone_csv(base / s["file"])
+        t, records, off = read_geophone_csv(base / s["file"])
         f, spectra, off = seismic.spectra_from_records(t, records, off)
         order = np.argsort(off)[:2]
         sres = seismic.m_from_spectra(f, np.abs(spectra[order[0]]), np.abs(spectra[order[1]]),

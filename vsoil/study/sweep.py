@@ -16,17 +16,10 @@ import itertools
 
 import numpy as np
 
-from . import assessment, farfield
+from .. import assessment, farfield
+from ..linear import band_mean_square
 from .config import ConfigError, validate_case
-from .linear import band_mean_square, characterize_case, solve_validated
-
-SUMMARY = {
-    # name -> (units, long_name)
-    "z_rms": ("m", "rms dynamic sinkage, case convention (eq 33)"),
-    "z_rms_domega": ("m", "rms dynamic sinkage, literal eq (33)"),
-    "F_rms": ("N", "rms dynamic contact force over the solved band"),
-    "a_w": ("m s-2", "ISO 2631-1 Wk-weighted rms acceleration of the sprung mass, from its PSD"),
-}
+from .stages import characterize_case, linear_solution
 
 
 def point_name(site, vehicle, load, speed):
@@ -70,7 +63,7 @@ def summarize_point(case, distances):
     (:func:`vsoil.farfield.wayside_map`) for receivers abreast of the path centre.
     """
     soil = characterize_case(case)
-    s = solve_validated(case, soil=soil)
+    s = linear_solution(case, soil=soil)
     f = s.frequency
     s_ff = s.psd(s.F)
     band = (f >= 1.0) & (f <= min(200.0, f[-1]))

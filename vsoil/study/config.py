@@ -1,6 +1,6 @@
 """Study configuration: safe YAML loading, JSON-schema validation, physics checks.
 
-One schema (``vsoil/schemas/config.schema.yaml``, linked from ``workflow/schemas/``)
+One schema (``vsoil/study/schemas/config.schema.yaml``, linked from ``workflow/schemas/``)
 is the single source of the structure, types, defaults and units. After it,
 :func:`validate_case` checks what a schema cannot express (gamma_d <= gamma_d,max,
 c_S < c_P, Poisson's ratio >= 0 unless allowed, complete suspension data, the
@@ -31,7 +31,7 @@ class ConfigError(ValueError):
 @functools.lru_cache(maxsize=1)
 def load_schema():
     """The study JSON schema as a dict (read once; callers must not modify it)."""
-    text = resources.files("vsoil").joinpath("schemas/config.schema.yaml").read_text()
+    text = resources.files("vsoil").joinpath("study/schemas/config.schema.yaml").read_text()
     return yaml.safe_load(text)
 
 
@@ -286,9 +286,8 @@ def _resolve_raw_inputs(study, prefix, base):
 
 def _check_data_files(case, where, prefix, base):
     """Read every data file a case names, so malformed data fails before any job runs."""
-    from .rheology import validate_oedometer_curves
-    from .seismic import read_geophone_csv
-    from .soiltests import read_oedometer_csv
+    from ..io.readers import read_geophone_csv, read_oedometer_csv
+    from ..rheology import validate_oedometer_curves
 
     for test, spec in case.get("rheology_tests", {}).items():
         if "file" not in spec:

@@ -7,7 +7,7 @@ unstated reading; every reading is then given) or ``partly reproduced``.
 Inputs are the linear datasets of the paper's input cases (roles ``REF-CLAY``,
 ``CLAY-2MS-i``, ``CLAY-2MS-ii``, ``LOAM``) and their validated case dicts; the
 sensitivity rows (eq 35 readings, wet/dry density, r = 0.1784 m, the band) re-solve
-variants of those cases with :func:`vsoil.linear.solve_validated`.
+variants of those cases with :func:`vsoil.study.stages.linear_solution`.
 """
 
 from __future__ import annotations
@@ -17,9 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .linear import characterize_case, solve_validated
-from .roughness import critical_frequency
-from .vehicle import vehicle_from_config
+from ..roughness import critical_frequency
+from ..study.stages import characterize_case, linear_solution
+from ..vehicle import vehicle_from_config
 
 REPRODUCED, NOT, AMBIGUOUS, PARTLY = "reproduced", "not reproduced", "ambiguous", "partly reproduced"
 
@@ -76,7 +76,7 @@ def _variant(case, **changes):
 
 
 def _z(case):
-    s = solve_validated(case)
+    s = linear_solution(case)
     return s.z_rms_df, s.z_rms_domega
 
 
@@ -137,7 +137,7 @@ def linear_claims(datasets, cases):
 
     # --- B. sinkage
     row, r_clay = _z_claim("P7", "Dynamic sinkage, soft clay (0.1-150 Hz)", 0.023, c_clay, "REF-CLAY")
-    wide = solve_validated(_variant(c_clay, sinkage_band=[c_clay["frequency"]["min"], c_clay["frequency"]["max"]]))
+    wide = linear_solution(_variant(c_clay, sinkage_band=[c_clay["frequency"]["min"], c_clay["frequency"]["max"]]))
     row["diagnosis"] += f"; 0.1-{c_clay['frequency']['max']:g} Hz adds {100 * (wide.z_rms_df / r_clay[c_clay['roughness']['contact_filter']][0] - 1):.2f} %"
     rows.append(row)
     row, r_loam = _z_claim("P8", "Dynamic sinkage, loam", 0.0062, c_loam, "LOAM")
@@ -348,7 +348,7 @@ def linear_claims(datasets, cases):
 
 def rheology_claims(rheo, case):
     """Rows for App. A-C (targets.md I, J) from the REF-CLAY rheology dataset and case."""
-    from . import rheology as rh
+    from .. import rheology as rh
 
     rows = []
     target = float(rheo["target_strain"])
@@ -430,8 +430,8 @@ def _resonance_contrast(ds, name, band=(0.5, 20.0)):
 def nonlinear_claims(lin, nl, bin_rows, case):
     """Rows for Section 3 (targets.md G, and P6, P34) from REF-CLAY's linear and
     non-linear datasets and its grid-study table (:func:`vsoil.nonlinear.bin_width_rows`)."""
-    from . import nonlinear as nlm
-    from .rheology import keedwell_rate
+    from .. import nonlinear as nlm
+    from ..rheology import keedwell_rate
 
     rows = []
     r = case["rheology"]
@@ -527,7 +527,7 @@ def nonlinear_claims(lin, nl, bin_rows, case):
 
 def wayside_claims(way, case):
     """Rows for Section 4 (targets.md H) from REF-CLAY's wayside dataset."""
-    from . import farfield
+    from .. import farfield
 
     rows = []
     soil = characterize_case(case)

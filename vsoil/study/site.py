@@ -20,8 +20,8 @@ from __future__ import annotations
 import copy
 from pathlib import Path
 
-from . import profile, sasw
-from .seismic import read_geophone_csv
+from .. import profile, sasw
+from ..io.readers import read_geophone_csv, read_profile_csv
 
 
 def resolve_case(case, base):
@@ -44,7 +44,7 @@ def resolve_case(case, base):
         }
     prof = case["roughness"].pop("profile", None)
     if prof is not None:
-        distance, elevation = profile.read_profile_csv(base / prof["file"])
+        distance, elevation = read_profile_csv(base / prof["file"])
         omega, psd = profile.profile_psd(distance, elevation)
         dof = profile.welch_dof(distance.size)  # removes the ~4 % log-periodogram bias
         fit = profile.fit_power_law(omega, psd, (prof["omega_min"], prof["omega_max"]), dof=dof)

@@ -1,0 +1,93 @@
+"""The layers of vsoil and the one direction of their imports (docs/design.md).
+
+physics (flat modules, numpy/scipy only) <- io <- study <- paper <- plots, cli
+
+* every physics module imports, in a fresh interpreter, without pulling in yaml, xarray,
+  netCDF4, matplotlib, rerun, snakemake, jsonschema or any vsoil sub-package;
+* no module imports a layer above its own (checked on the source, lazy imports included).
+"""
+
+from __future__ import annotations
+
+import ast
+import json
+import subprocess
+import sys
+
+import pytest
+
+from tests.conftest import ROOT
+
+PACKAGE = ROOT / "vsoil"
+#: Rank of each layer; a module may import only its own rank or lower.
+LAYERS = {"physics": 0, "io": 1, "study": 2, "paper": 3, "plots": 4, "cli": 4}
+FORBIDDEN_IN_PHYSICS = ("yaml", "xarray", "netCDF4", "matplotlib", "rerun", "snakemake", "jsonschema",
+                        "vsoil.io", "vsoil.study", "vsoil.paper", "vsoil.plots", "vsoil.cli")
+
+
+def _module_name(path):
+    rel = path.relative_to(ROOT).with_suffix("")
+    parts = rel.parts[:-1] if rel.name == "__init__" else rel.parts
+    return ".".join(parts)
+
+
+def _layer(module):
+    parts = module.split(".")
+    if len(parts) == 1:
+        return "physics"  # the package itself: __version__ only
+    return parts[1] if parts[1] in LAYERS else "physics"
+
+
+MODULES = sorted(_module_name(p) for p in PACKAGE.rglob("*.py"))
+PHYSICS = [m for m in MODULES if _layer(m) == "physics" and m != "vsoil"]
+
+
+def _imports(module):
+    path = ROOT.joinpath(*module.split("."))
+    path = path / "__init__.py" if path.is_dir() else path.with_suffix(".py")
+    package = module if path.name == "__init__.py" else module.rpartition(".")[0]
+    out = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            out.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")
+                base = ".".join(base[: len(base) - node.level + 1])
+                mod = f"{base}.{node.module}" if node.module else base
+            else:
+                mod = node.module
+            out.add(mod)
+            out.update(f"{mod}.{a.name}" for a in node.names)
+    return out
+
+
+def test_there_are_physics_modules():
+    assert {"vsoil.soil", "vsoil.halfspace", "vsoil.linear", "vsoil.nonlinear", "vsoil.farfield",
+            "vsoil.checks"} <= set(PHYSICS)
+
+
+@pytest.mark.parametrize("module", MODULES)
+def test_imports_point_down(module):
+    rank = LAYERS[_layer(module)]
+    upward = sorted(name for name in _imports(module)
+                    if name.startswith("vsoil.") and name in MODULES and LAYERS[_layer(name)] > rank)
+    assert not upward, f"{module} ({_layer(module)}) imports a layer above it: {upward}"
+
+
+def test_physics_modules_import_pure_in_a_fresh_interpreter():
+    code = (
+        "import importlib, json, sys\n"
+        f"bad = {list(FORBIDDEN_IN_PHYSICS)!r}\n"
+        "out = {}\n"
+        f"for m in {PHYSICS!r}:\n"
+        "    importlib.import_module(m)\n"
+        "    new = [b for b in bad if any(k == b or k.startswith(b + '.') for k in sys.modules)]\n"
+        "    fresh = [b for b in new if b not in sum(out.values(), [])]\n"
+        "    if fresh:\n"
+        "        out[m] = fresh\n"
+        "print(json.dumps(out))\n"
+    )
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 0, run.stderr
+    assert json.loads(run.stdout) == {}, f"physics modules (first to load them) pulled in {run.stdout}"

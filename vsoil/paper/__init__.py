@@ -1,0 +1,1 @@
+"""This paper's claims table (Hildebrand et al. 2008): verdicts from the datasets."""
