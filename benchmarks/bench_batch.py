@@ -1,17 +1,17 @@
-"""Batched linear solve: 1000 cases through vsoil.batch.solve_many vs one vsoil.linear.solve_validated.
+"""Batched linear solve: 1000 cases through vsoil.study.batch.solve_many vs one vsoil.study.stages.linear_solution.
 
 Builds n_soils x n_vehicles x n_speeds linear cases (default 10 x 10 x 10 = 1000)
 from the paper's ``ref_clay`` case: soils with varied wave speeds, unit weight and
 water content; quarter cars with varied masses, tyre and suspension; speeds
 2-20 m/s; the paper's grid (2000 log-spaced frequencies 0.1-1000 Hz). Prints
 
-* the time of one case through ``solve_validated`` (warm, best of 5) and of all
+* the time of one case through ``linear_solution`` (warm, best of 5) and of all
   cases through ``solve_many`` (validation by ``validate_case`` timed apart, then
   the solve of the validated cases), the per-case ratio;
 * peak memory of the ``solve_many`` call (tracemalloc, in a second run) and the
   process peak RSS (``resource.getrusage``);
 * the max relative difference of z_rms and the spectra against
-  ``solve_validated`` for a sample of cases (all with ``--sample 0``);
+  ``linear_solution`` for a sample of cases (all with ``--sample 0``);
 * with ``--table`` also a batch of the same size with a distinct random soil in
   every case (interpolated receptance, ``receptance="auto"`` -> "table").
 
@@ -116,7 +116,7 @@ def main():
     ap.add_argument("--n-soils", type=int, default=10)
     ap.add_argument("--n-vehicles", type=int, default=10)
     ap.add_argument("--n-speeds", type=int, default=10)
-    ap.add_argument("--sample", type=int, default=25, help="cases checked against solve_validated (0: all)")
+    ap.add_argument("--sample", type=int, default=25, help="cases checked against linear_solution (0: all)")
     ap.add_argument("--table", action="store_true", help="also a batch with a distinct soil per case")
     args = ap.parse_args()
 
@@ -147,17 +147,17 @@ def main():
     res, t_batch = timed_batch(validated, labels)
     peak = peak_traced(validated, labels)
     g = res.groups[0]
-    print(f"  one case, solve_validated (warm, best of 5): {t_one * 1e3:8.1f} ms")
+    print(f"  one case, linear_solution (warm, best of 5): {t_one * 1e3:8.1f} ms")
     print(f"  {n} cases, solve_many (validated cases, receptance={g.receptance}, {g.n_soils} soils): "
           f"{t_batch:6.2f} s = {t_batch / n * 1e3:.2f} ms/case -> {t_one * n / t_batch:.1f}x faster per case "
-          f"than {n} x solve_validated ({t_one * n:.1f} s)")
+          f"than {n} x linear_solution ({t_one * n:.1f} s)")
     print(f"  validate_case x {n}: {t_val:6.2f} s ({t_val / n * 1e3:.1f} ms/case, of which re-parsing the "
           f"schema YAML in load_schema ~{t_schema * 1e3:.0f} ms/call); "
           f"solve_many(validate=True) = {t_val + t_batch:.1f} s end to end")
     print(f"  peak memory: tracemalloc {peak / 2**20:.0f} MiB in solve_many; "
           f"process ru_maxrss {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**10:.0f} MiB")
     m, ez, es = compare(res, validated, args.sample)
-    print(f"  agreement with solve_validated on {m} cases: max rel diff z_rms {ez:.1e}, "
+    print(f"  agreement with linear_solution on {m} cases: max rel diff z_rms {ez:.1e}, "
           f"spectra {list(DEFAULT_SPECTRA)} {es:.1e}")
 
     if args.table:
@@ -177,7 +177,7 @@ def main():
         res_t2, t_t2 = timed_batch(val_t, labels_t)
         print(f"  the same again (table cached): {t_t2:6.2f} s")
         m, ez, es = compare(res_t, val_t, args.sample)
-        print(f"  agreement with solve_validated on {m} cases: max rel diff z_rms {ez:.1e}, spectra {es:.1e}")
+        print(f"  agreement with linear_solution on {m} cases: max rel diff z_rms {ez:.1e}, spectra {es:.1e}")
         print(f"  process ru_maxrss {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**10:.0f} MiB")
 
 

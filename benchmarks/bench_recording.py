@@ -1,4 +1,4 @@
-"""Benchmark of :func:`vsoil.recording.write_recording` (issue 4, part 3).
+"""Benchmark of :func:`vsoil.io.recording.write_recording`.
 
 Logs a synthetic passage with a 100 x 100 wayside field over 500 frames (plus the
 vehicle, the rut and the seven series over 2000 time steps) to an .rrd and prints the

@@ -1,6 +1,6 @@
 """Config validation: every bad input fails before any job with the key and the reason.
 
-The same checks guard the library: ``vsoil.linear.solve_case`` raises ``ValueError``.
+The same checks guard the library: ``vsoil.study.stages.linear_stage`` raises ``ValueError``.
 """
 
 import copy

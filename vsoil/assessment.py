@@ -46,6 +46,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import signal
 
+from .checks import nonnegative, positive_scalar, series
+
 TWO_PI = 2.0 * np.pi
 
 # --------------------------------------------------------------------------
@@ -96,32 +98,10 @@ VDV_RATIO_LIMIT = 1.75
 
 
 def _frequency(frequency, name="frequency"):
-    f = np.asarray(frequency, dtype=float)
+    f = nonnegative(name, frequency)
     if f.size == 0:
         raise ValueError(f"{name} is empty")
-    if not np.all(np.isfinite(f)):
-        raise ValueError(f"{name} must be finite, got {frequency!r}")
-    if np.any(f < 0):
-        raise ValueError(f"{name} must be non-negative [Hz], got {frequency!r}")
     return f
-
-
-def _signal(x, name="acceleration"):
-    x = np.asarray(x, dtype=float)
-    if x.ndim != 1:
-        raise ValueError(f"{name} must be a 1-D time history, got shape {x.shape}")
-    if x.size == 0:
-        raise ValueError(f"{name} is empty")
-    if not np.all(np.isfinite(x)):
-        raise ValueError(f"{name} contains NaN or inf")
-    return x
-
-
-def _rate(fs):
-    fs = float(fs)
-    if not np.isfinite(fs) or fs <= 0:
-        raise ValueError(f"sampling rate fs must be finite and positive [Hz], got {fs!r}")
-    return fs
 
 
 def _wk_sections_analog():
@@ -187,7 +167,7 @@ def wk_sos(fs):
     numpy.ndarray, shape (4, 6)
         Second-order sections for :func:`scipy.signal.sosfilt`.
     """
-    fs = _rate(fs)
+    fs = positive_scalar("sampling rate fs", fs)
     p = WK_PARAMETERS
     if fs <= 2.0 * p["f2"]:
         raise ValueError(
@@ -236,8 +216,8 @@ def wk_filter(acceleration, fs, method="iir"):
     numpy.ndarray
         a_w(t) [m/s^2], same length as ``acceleration``.
     """
-    x = _signal(acceleration)
-    fs = _rate(fs)
+    x = series("acceleration", acceleration)
+    fs = positive_scalar("sampling rate fs", fs)
     if method == "iir":
         return signal.sosfilt(wk_sos(fs), x)
     if method == "fft":
@@ -252,7 +232,7 @@ def wk_filter(acceleration, fs, method="iir"):
 
 def rms(x):
     """Root mean square of a sampled history [unit of x]."""
-    x = _signal(x, "signal")
+    x = series("signal", x)
     return float(np.sqrt(np.mean(x**2)))
 
 
@@ -303,8 +283,8 @@ def running_rms(weighted_acceleration, fs, tau=1.0):
         a_w(t0) for every t0 with a full window behind it (length N - M + 1,
         M = round(tau fs) samples) [m/s^2].
     """
-    x = _signal(weighted_acceleration, "weighted_acceleration")
-    fs = _rate(fs)
+    x = series("weighted_acceleration", weighted_acceleration)
+    fs = positive_scalar("sampling rate fs", fs)
     tau = float(tau)
     m = int(round(tau * fs))
     if not np.isfinite(tau) or tau <= 0 or m < 1:
@@ -326,7 +306,7 @@ def mtvv(weighted_acceleration, fs, tau=1.0):
 
 def crest_factor(weighted_acceleration):
     """Crest factor max|a_w(t)| / a_w, ISO 2631-1 6.2.1 [-]."""
-    x = _signal(weighted_acceleration, "weighted_acceleration")
+    x = series("weighted_acceleration", weighted_acceleration)
     r = rms(x)
     if r == 0.0:
         raise ValueError("crest factor of an all-zero signal is undefined")
@@ -347,8 +327,8 @@ def vdv(weighted_acceleration, fs):
     fs : float
         Sampling rate [Hz].
     """
-    x = _signal(weighted_acceleration, "weighted_acceleration")
-    fs = _rate(fs)
+    x = series("weighted_acceleration", weighted_acceleration)
+    fs = positive_scalar("sampling rate fs", fs)
     return float((np.sum(x**4) / fs) ** 0.25)
 
 
@@ -637,8 +617,8 @@ def kb_f(velocity, fs):
     numpy.ndarray
         KB_F(t) [mm/s] (DIN 4150-2 uses the number without unit).
     """
-    v = _signal(velocity, "velocity")
-    fs = _rate(fs)
+    v = series("velocity", velocity)
+    fs = positive_scalar("sampling rate fs", fs)
     if fs <= 2.0 * KB_CORNER_FREQUENCY:
         raise ValueError(f"fs must exceed {2 * KB_CORNER_FREQUENCY:g} Hz, got {fs:g}")
     w0 = TWO_PI * fs / np.pi * np.tan(np.pi * KB_CORNER_FREQUENCY / fs)
@@ -672,8 +652,8 @@ def kb_ftm(kb_f_history, fs, takt=KB_TAKT):
     takt : float
         Takt length [s] (30 s in DIN 4150-2).
     """
-    x = _signal(kb_f_history, "kb_f_history")
-    fs = _rate(fs)
+    x = series("kb_f_history", kb_f_history)
+    fs = positive_scalar("sampling rate fs", fs)
     m = int(round(float(takt) * fs))
     if m < 1 or m > x.size:
         raise ValueError(f"record must contain at least one full takt of {takt!r} s")

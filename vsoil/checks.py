@@ -1,14 +1,193 @@
-"""Small input checks shared by the physics modules (raise ``ValueError`` naming the input)."""
+"""Input checks shared by the physics modules, and the one definition of each physical range.
+
+Every check raises ``ValueError`` naming the input, with the same wording wherever it is
+used, and returns the value converted (a float, or a float array). NaN and infinities are
+rejected by every check: a comparison such as ``x > 0`` is False for NaN, so each check
+tests finiteness first.
+
+Physical ranges (one definition each; a model that needs a narrower range says so where it
+checks it):
+
+======================  ====================  ===========================================
+quantity                range                 why
+======================  ====================  ===========================================
+m (eq 36)               0 <= m <= 1           rate exponent of Keedwell's law; m = 0 is
+                                              rate independent, m = 1 linear viscous
+a, B (eq 36)            > 0                   a [1/Pa] scales the stress, B the rate
+nu (Poisson's ratio)    0 <= nu < 0.5         c_P/c_S >= sqrt(2) (eq 5); nu < 0 is
+                                              allowed only where a caller asks for it
+eta (loss factor)       >= 0                  passive material: Im K >= 0
+======================  ====================  ===========================================
+"""
+
+from __future__ import annotations
 
 import math
 
+import numpy as np
 
-def positive_scalar(name, value):
-    """``value`` as a finite float > 0, else ``ValueError`` naming ``name``."""
+#: Closed range of the rate exponent m of eq (36) [-].
+M_RANGE = (0.0, 1.0)
+#: Half-open range [0, 0.5) of Poisson's ratio of an elastic soil [-].
+POISSON_RANGE = (0.0, 0.5)
+
+
+def _as_float(name, value):
     try:
-        v = float(value)
+        return float(value)
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be a number, got {value!r}") from None
+
+
+def positive_scalar(name, value):
+    """``value`` as a finite float > 0, else ``ValueError`` naming ``name``.
+
+    Parameters
+    ----------
+    name : str
+        What the message calls the input.
+    value : float
+        A scalar (any unit).
+
+    Returns
+    -------
+    float
+    """
+    v = _as_float(name, value)
     if not math.isfinite(v) or v <= 0:
         raise ValueError(f"{name} must be finite and > 0, got {value!r}")
     return v
+
+
+def finite(name, value, *, minimum=None, strict=False):
+    """``value`` as a float array of finite entries, optionally bounded below; else ``ValueError``.
+
+    Parameters
+    ----------
+    name : str
+        Name of the input, used in the message.
+    value : array_like
+        The value to check (any unit).
+    minimum : float, optional
+        Lower bound of every entry (same unit as ``value``).
+    strict : bool
+        Whether the bound is exclusive (> minimum) rather than inclusive (>= minimum).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``value`` as floats.
+    """
+    arr = np.asarray(value, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    if minimum is not None and np.any(arr <= minimum if strict else arr < minimum):
+        raise ValueError(f"{name} must be {'>' if strict else '>='} {minimum:g}, got {value!r}")
+    return arr
+
+
+def positive(name, value):
+    """``value`` as a float array of finite entries > 0 (:func:`finite` with minimum 0, strict).
+
+    Parameters
+    ----------
+    name, value : str, array_like
+        As in :func:`finite`; every entry must be > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``value`` as floats.
+    """
+    return finite(name, value, minimum=0.0, strict=True)
+
+
+def nonnegative(name, value):
+    """``value`` as a float array of finite entries >= 0 (:func:`finite` with minimum 0).
+
+    Parameters
+    ----------
+    name, value : str, array_like
+        As in :func:`finite`; negative entries are refused.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``value`` as floats.
+    """
+    return finite(name, value, minimum=0.0)
+
+
+def series(name, value, *, promote_scalar=False):
+    """``value`` as a non-empty, finite, 1-D float array (a time history or spectrum).
+
+    Parameters
+    ----------
+    name : str
+        Name of the input, used in the message.
+    value : array_like
+        The samples (any unit).
+    promote_scalar : bool
+        Accept a scalar as a series of one sample.
+
+    Returns
+    -------
+    numpy.ndarray
+    """
+    arr = np.asarray(value, dtype=float)
+    if promote_scalar and arr.ndim == 0:
+        arr = arr[None]
+    if arr.ndim != 1:
+        raise ValueError(f"{name} must be 1-D, got shape {arr.shape}")
+    if arr.size == 0:
+        raise ValueError(f"{name} is empty")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} contains NaN or inf")
+    return arr
+
+
+def poisson_ratio(nu):
+    """Poisson's ratio ``nu`` [-] as a float in :data:`POISSON_RANGE`, else ``ValueError``.
+
+    Parameters
+    ----------
+    nu : float
+        Poisson's ratio [-].
+
+    Returns
+    -------
+    float
+    """
+    v = _as_float("Poisson's ratio", nu)
+    lo, hi = POISSON_RANGE
+    if not (math.isfinite(v) and lo <= v < hi):
+        raise ValueError(f"Poisson's ratio must lie in [{lo:g}, {hi:g}), got {nu!r}")
+    return v
+
+
+def rheology_parameters(a, B, m, *, prefix="rheology."):
+    """The parameters (a, B, m) of eq (36) as floats: a > 0, B > 0, m in :data:`M_RANGE`.
+
+    Parameters
+    ----------
+    a : float
+        Stress coefficient of eq (36) [1/Pa].
+    B : float
+        Rate coefficient of eq (36) [s^-1 (Pa/s)^-m].
+    m : float
+        Rate exponent of eq (36) [-].
+    prefix : str
+        Prefix of the names in the messages (``rheology.a`` ...).
+
+    Returns
+    -------
+    tuple of float
+        ``(a, B, m)``.
+    """
+    a = positive_scalar(f"{prefix}a", a)
+    B = positive_scalar(f"{prefix}B", B)
+    mv = _as_float(f"{prefix}m", m)
+    lo, hi = M_RANGE
+    if not (math.isfinite(mv) and lo <= mv <= hi):
+        raise ValueError(f"{prefix}m must lie in [{lo:g}, {hi:g}], got {m!r}")
+    return a, B, mv

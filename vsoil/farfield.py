@@ -51,6 +51,8 @@ from scipy import special
 from scipy.interpolate import CubicSpline
 
 from . import halfspace
+from .checks import finite, nonnegative, positive
+from .checks import poisson_ratio as check_poisson
 from .soil import check_wave_speeds, poisson_ratio, rayleigh_speed
 
 __all__ = [
@@ -89,27 +91,6 @@ _EULER_GAMMA = 0.5772156649015329
 # --------------------------------------------------------------------------
 # validation helpers
 # --------------------------------------------------------------------------
-def _finite(name, value):
-    value = np.asarray(value, dtype=float)
-    if not np.all(np.isfinite(value)):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    return value
-
-
-def _positive(name, value):
-    value = _finite(name, value)
-    if np.any(value <= 0):
-        raise ValueError(f"{name} must be > 0, got {value!r}")
-    return value
-
-
-def _nonnegative(name, value):
-    value = _finite(name, value)
-    if np.any(value < 0):
-        raise ValueError(f"{name} must be >= 0, got {value!r}")
-    return value
-
-
 def _nu_from_speeds(c_p, c_s):
     c_p, c_s = check_wave_speeds(c_p, c_s)
     if c_p.ndim or c_s.ndim:
@@ -118,20 +99,13 @@ def _nu_from_speeds(c_p, c_s):
     return float(c_p), float(c_s), float(poisson_ratio(c_p, c_s))
 
 
-def _check_nu(nu):
-    nu = float(nu)
-    if not (0.0 <= nu < 0.5):
-        raise ValueError(f"Poisson's ratio must lie in [0, 0.5), got {nu}")
-    return nu
-
-
 def _eta_values(eta, frequency):
     """Loss factor eta(f) [-] broadcast against ``frequency`` (scalar, array or callable)."""
     if eta is None:
         return np.zeros_like(frequency)
     if callable(eta):
         eta = eta(frequency)
-    eta = _nonnegative("eta", eta)
+    eta = nonnegative("eta", eta)
     return np.broadcast_to(eta, np.broadcast_shapes(eta.shape, frequency.shape))
 
 
@@ -164,7 +138,7 @@ def _alpha_beta_d(s, gam):
 
 @lru_cache(maxsize=64)
 def _medium(nu):
-    nu = _check_nu(nu)
+    nu = check_poisson(nu)
     gam = np.sqrt((1.0 - 2.0 * nu) / (2.0 * (1.0 - nu)))
     s_r = 1.0 / float(rayleigh_speed(1.0 / gam, 1.0))
     a, b = np.sqrt(s_r**2 - gam**2), np.sqrt(s_r**2 - 1.0)
@@ -277,7 +251,7 @@ def normalized_point_load(r0, nu):
     Accurate to better than 1e-7 for 0 <= r0 <= ~300.
     """
     med = _medium(nu)
-    r0 = _nonnegative("r0", r0)
+    r0 = nonnegative("r0", r0)
     out = np.full(r0.shape, -med.f_inf / (2.0 * np.pi), dtype=complex)
     pos = r0 > 0
     if np.any(pos):
@@ -308,7 +282,7 @@ def normalized_rayleigh_pole(r0, nu, *, asymptotic=False):
         Use the large-argument form of the Hankel function.
     """
     med = _medium(nu)
-    r0 = _positive("r0", r0)
+    r0 = positive("r0", r0)
     x = med.s_r * r0
     if asymptotic:
         h2 = np.sqrt(2.0 / (np.pi * x)) * np.exp(-1j * (x - 0.25 * np.pi))
@@ -319,9 +293,9 @@ def normalized_rayleigh_pole(r0, nu, *, asymptotic=False):
 
 def _dimensional(distance, frequency, c_p, c_s, rho, allow_zero_frequency=True):
     c_p, c_s, nu = _nu_from_speeds(c_p, c_s)
-    rho = float(_positive("rho", rho))
-    distance = _positive("distance", distance)
-    frequency = (_nonnegative if allow_zero_frequency else _positive)("frequency", frequency)
+    rho = float(positive("rho", rho))
+    distance = positive("distance", distance)
+    frequency = (nonnegative if allow_zero_frequency else positive)("frequency", frequency)
     distance, frequency = np.broadcast_arrays(distance, frequency)
     r0 = 2.0 * np.pi * frequency * distance / c_s
     return distance, frequency, r0, nu, rho * c_s**2, c_p, c_s
@@ -395,7 +369,7 @@ def rayleigh_only_error(wavelengths, nu):
         :math:`|u^R|/|u|` [-].
     """
     med = _medium(nu)
-    r0 = 2.0 * np.pi * _positive("wavelengths", wavelengths) / med.s_r
+    r0 = 2.0 * np.pi * positive("wavelengths", wavelengths) / med.s_r
     g = normalized_point_load(r0, nu)
     g_r = normalized_rayleigh_pole(r0, nu)
     return np.abs(g_r - g) / np.abs(g), np.abs(g_r) / np.abs(g)
@@ -449,8 +423,8 @@ def rayleigh_dominance_distance(nu, *, tol=0.1, criterion="complex", max_wavelen
     """
     if criterion not in ("complex", "amplitude"):
         raise ValueError(f"criterion must be 'complex' or 'amplitude', got {criterion!r}")
-    tol = float(_positive("tol", tol))
-    return _dominance_distance(_check_nu(nu), tol, criterion, float(max_wavelengths),
+    tol = float(positive("tol", tol))
+    return _dominance_distance(check_poisson(nu), tol, criterion, float(max_wavelengths),
                                float(step))
 
 
@@ -473,8 +447,8 @@ def attenuation_coefficient(frequency, eta, c_r):
     c_r : float
         Rayleigh speed [m/s].
     """
-    frequency = _nonnegative("frequency", frequency)
-    c_r = float(_positive("c_r", c_r))
+    frequency = nonnegative("frequency", frequency)
+    c_r = float(positive("c_r", c_r))
     return 0.5 * _eta_values(eta, frequency) * 2.0 * np.pi * frequency / c_r
 
 
@@ -516,9 +490,9 @@ def rayleigh_far_field(distance, frequency, *, c_r=None, y_soil=1.0, eta=None, c
         if c_p is None or c_s is None:
             raise ValueError("give c_r, or both c_p and c_s")
         c_r = rayleigh_speed(*check_wave_speeds(c_p, c_s))
-    c_r = float(_positive("c_r", c_r))
-    distance = _positive("distance", distance)
-    frequency = _positive("frequency", frequency)
+    c_r = float(positive("c_r", c_r))
+    distance = positive("distance", distance)
+    frequency = positive("frequency", frequency)
     distance, frequency = np.broadcast_arrays(distance, frequency)
     k_r = 2.0 * np.pi * frequency / c_r
     out = (k_r * distance) ** -0.5 * np.exp(-1j * k_r * distance) * np.asarray(y_soil)
@@ -532,7 +506,7 @@ def rayleigh_far_field(distance, frequency, *, c_r=None, y_soil=1.0, eta=None, c
 # --------------------------------------------------------------------------
 def _switch_r0(nu, switch_wavelengths):
     lam = rayleigh_dominance_distance(nu) if switch_wavelengths is None else float(
-        _positive("switch_wavelengths", switch_wavelengths))
+        positive("switch_wavelengths", switch_wavelengths))
     return 2.0 * np.pi * lam / _medium(nu).s_r
 
 
@@ -620,8 +594,8 @@ def eq47_amplitude_ratio(distance, frequency, *, c_p, c_s, rho, radius=CONTACT_R
         Contact radius [m] of the disk receptance (default 0.178 m).
     """
     c_p, c_s, _ = _nu_from_speeds(c_p, c_s)
-    distance = _positive("distance", distance)
-    frequency = _positive("frequency", frequency)
+    distance = positive("distance", distance)
+    frequency = positive("frequency", frequency)
     distance, frequency = np.broadcast_arrays(distance, frequency)
     uf, inv = np.unique(frequency, return_inverse=True)
     alpha = halfspace.receptance(uf, c_p=c_p, c_s=c_s, rho=rho, radius=radius)[inv].reshape(
@@ -718,10 +692,10 @@ class WaysideMap:
 
 
 def _spectrum_inputs(frequency, force_spectrum, eta):
-    frequency = _positive("frequency", frequency)
+    frequency = positive("frequency", frequency)
     if frequency.ndim != 1 or frequency.size < 2 or np.any(np.diff(frequency) <= 0):
         raise ValueError("frequency must be a 1-D strictly increasing array of > 1 values")
-    s_ff = _nonnegative("force_spectrum", force_spectrum)
+    s_ff = nonnegative("force_spectrum", force_spectrum)
     if s_ff.shape != frequency.shape:
         raise ValueError("force_spectrum must have the shape of frequency")
     return frequency, s_ff, np.array(_eta_values(eta, frequency), dtype=float)
@@ -771,8 +745,8 @@ def _range_max(levels, lo, hi):
 
 def _media(c_p, c_s, rho, speed, switch_wavelengths):
     c_p, c_s, nu = _nu_from_speeds(c_p, c_s)
-    rho = float(_positive("rho", rho))
-    speed = float(_positive("speed", speed))
+    rho = float(positive("rho", rho))
+    speed = float(positive("speed", speed))
     c_r = float(rayleigh_speed(c_p, c_s))
     pars = dict(nu=nu, mu=rho * c_s**2, c_s=c_s, c_r=c_r,
                 r0_switch=_switch_r0(nu, switch_wavelengths))
@@ -847,10 +821,10 @@ def wayside_map(x, y, frequency, force_spectrum, *, speed, c_p, c_s, rho, eta=0.
     """
     frequency, s_ff, eta_f = _spectrum_inputs(frequency, force_spectrum, eta)
     pars, speed, c_r = _media(c_p, c_s, rho, speed, switch_wavelengths)
-    x = _finite("x", x).ravel()
-    y = _finite("y", y).ravel()
-    min_distance = float(_positive("min_distance", min_distance))
-    vehicle_x = float(_finite("vehicle_x", vehicle_x))
+    x = finite("x", x).ravel()
+    y = finite("y", y).ravel()
+    min_distance = float(positive("min_distance", min_distance))
+    vehicle_x = float(finite("vehicle_x", vehicle_x))
     x_a, x_b = (x.min(), x.max()) if passage is None else map(float, passage)
     if not x_b > x_a:
         raise ValueError(f"passage end must exceed its start, got {(x_a, x_b)}")
@@ -934,8 +908,8 @@ def wayside_map_reference(x, y, frequency, force_spectrum, *, speed, c_p, c_s, r
     """
     frequency, s_ff, eta_f = _spectrum_inputs(frequency, force_spectrum, eta)
     pars, speed, _ = _media(c_p, c_s, rho, speed, switch_wavelengths)
-    x = _finite("x", x).ravel()
-    y = _finite("y", y).ravel()
+    x = finite("x", x).ravel()
+    y = finite("y", y).ravel()
     x_a, x_b = (x.min(), x.max()) if passage is None else map(float, passage)
     xv = np.linspace(x_a, x_b, int(n_positions))
     t = (xv - x_a) / speed
@@ -978,7 +952,7 @@ def third_octave_bands(f_min, f_max):
         :math:`f_m = 1000\\cdot 10^{n/10}` [Hz] and band edges
         :math:`f_m 10^{\\mp 1/20}` [Hz].
     """
-    f_min, f_max = float(_positive("f_min", f_min)), float(_positive("f_max", f_max))
+    f_min, f_max = float(positive("f_min", f_min)), float(positive("f_max", f_max))
     n = np.arange(np.floor(10 * np.log10(f_min / 1000.0)) - 1,
                   np.ceil(10 * np.log10(f_max / 1000.0)) + 2)
     fm = 1000.0 * 10.0 ** (n / 10.0)
@@ -1082,8 +1056,8 @@ def doppler_check(distance, frequency, force_spectrum, *, speed, c_p, c_s, rho, 
     """
     frequency, s_ff, eta_f = _spectrum_inputs(frequency, force_spectrum, eta)
     pars, speed, c_r = _media(c_p, c_s, rho, speed, switch_wavelengths)
-    y = float(_positive("distance", distance))
-    half = 10.0 * y if half_length is None else float(_positive("half_length", half_length))
+    y = float(positive("distance", distance))
+    half = 10.0 * y if half_length is None else float(positive("half_length", half_length))
     xv = np.linspace(-half, half, int(n_positions))
     r = np.hypot(xv, y)
     mach = speed / c_r

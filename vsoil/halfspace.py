@@ -63,6 +63,7 @@ from functools import lru_cache
 import numpy as np
 from scipy import integrate, special
 
+from .checks import nonnegative, positive_scalar
 from .soil import check_wave_speeds, poisson_ratio, rayleigh_speed_ratio
 
 __all__ = [
@@ -197,19 +198,10 @@ def _validate_material(c_p, c_s, rho, radius):
     for name, v in (("c_p", c_p), ("c_s", c_s), ("rho", rho), ("radius", radius)):
         if np.ndim(v) != 0:
             raise ValueError(f"{name} must be a scalar, got shape {np.shape(v)}")
-        v = float(v)
-        if not np.isfinite(v) or v <= 0:
-            raise ValueError(f"{name} must be a finite positive number, got {v!r}")
+        positive_scalar(name, v)
     # c_P/c_S < sqrt(2) (negative Poisson's ratio) is a config-layer decision.
     c_p, c_s = check_wave_speeds(float(c_p), float(c_s), allow_negative_poisson=True)
     return float(c_p), float(c_s), float(rho), float(radius)
-
-
-def _validate_frequency(frequency):
-    f = np.asarray(frequency, dtype=float)
-    if not np.all(np.isfinite(f)) or np.any(f < 0):
-        raise ValueError("frequency must be finite and >= 0 Hz")
-    return f
 
 
 def receptance_prefactor(*, c_p, c_s, rho, radius):
@@ -243,7 +235,7 @@ def high_frequency_receptance(frequency, *, c_p, rho, radius):
 
     frequency [Hz] > 0; c_p [m/s]; rho [kg/m^3]; radius [m].
     """
-    f = _validate_frequency(frequency)
+    f = nonnegative("frequency", frequency)
     omega = 2.0 * np.pi * f
     return 1.0 / (1j * omega * float(rho) * float(c_p) * np.pi * float(radius) ** 2)
 
@@ -606,7 +598,7 @@ def receptance(frequency, *, c_p, c_s, rho, radius, method="fast"):
     High-frequency limit: alpha -> 1/(i omega rho c_P pi r^2). See docs/halfspace.md.
     """
     c_p, c_s, rho, radius = _validate_material(c_p, c_s, rho, radius)
-    f = _validate_frequency(frequency)
+    f = nonnegative("frequency", frequency)
     if method not in ("fast", "contour"):
         raise ValueError(f"method must be 'fast' or 'contour', got {method!r}")
     kappa = c_p / c_s
@@ -776,7 +768,7 @@ def radiated_power(frequency, *, c_p, c_s, rho, radius):
         and must equal -omega Im(alpha)/2.
     """
     c_p, c_s, rho, radius = _validate_material(c_p, c_s, rho, radius)
-    f = _validate_frequency(frequency)
+    f = nonnegative("frequency", frequency)
     kappa = c_p / c_s
     pref = 2.0 * c_p**2 / (np.pi * rho * c_s**4 * radius)
     res = {k: np.empty(f.shape) for k in ("P", "S", "R", "total")}

@@ -82,8 +82,66 @@ def band_mean_square(frequency, psd, band):
 
 
 @dataclass(frozen=True)
-class LinearSolution:
-    """Arrays of the linear solve over ``frequency`` [Hz] (SI units; see module doc)."""
+class InputSpectrum:
+    """The roughness input at the contact on a frequency grid (eqs 22-23, 34-35).
+
+    Attributes
+    ----------
+    frequency : numpy.ndarray
+        Frequency grid [Hz].
+    omega : numpy.ndarray
+        Angular frequency 2 pi f [rad/s].
+    delta_f : numpy.ndarray
+        Band width of each grid point [Hz] (:func:`vsoil.roughness.log_bin_widths`).
+    S_YY : numpy.ndarray
+        One-sided roughness displacement PSD per Hz [m^2/Hz] (eq 22 with eqs 34-35).
+    Y : numpy.ndarray
+        Band amplitude sqrt(2 delta_f S_YY) [m] (eq 23).
+    """
+
+    frequency: np.ndarray
+    omega: np.ndarray
+    delta_f: np.ndarray
+    S_YY: np.ndarray
+    Y: np.ndarray
+
+
+def input_spectrum(frequency, *, speed, radius, roughness_params):
+    """The roughness input of the linear and non-linear solves on ``frequency`` [Hz].
+
+    Parameters
+    ----------
+    frequency : array_like
+        Strictly increasing positive frequencies [Hz].
+    speed : float
+        Vehicle speed V_veh [m/s].
+    radius : float
+        Contact radius r [m] (the contact filter of eq 35).
+    roughness_params : mapping
+        ``c_sp`` [m^2/(cycle/m)], ``n`` [-], ``contact_filter`` and ``n_filtered`` [-]
+        (eqs 34-35).
+
+    Returns
+    -------
+    InputSpectrum
+    """
+    f = np.asarray(frequency, float)
+    delta_f = roughness.log_bin_widths(f)
+    S_YY = roughness.temporal_psd(f, speed=speed, radius=radius, **roughness_params)
+    return InputSpectrum(frequency=f, omega=2.0 * np.pi * f, delta_f=delta_f, S_YY=S_YY,
+                         Y=roughness.band_amplitude(S_YY, delta_f))
+
+
+@dataclass(frozen=True)
+class Solution:
+    """Arrays shared by the linear and non-linear solves over ``frequency`` [Hz] (SI units).
+
+    Complex band amplitudes (``Y``, ``F``, ``Y_*``, ``z``) are transfer function x Y
+    [m or N]; PSDs (``S_*``) are one-sided per Hz; stiffnesses ``K_*`` [N/m];
+    ``alpha`` is the elastic half-space receptance [m/N]; ``z_rms_df`` and
+    ``z_rms_domega`` [m] the rms sinkage of eq (33) in the per-Hz and literal
+    readings over ``sinkage_band`` (f_lo, f_hi) [Hz].
+    """
 
     frequency: np.ndarray
     delta_f: np.ndarray
@@ -105,12 +163,29 @@ class LinearSolution:
     S_zz: np.ndarray
     z_rms_df: float
     z_rms_domega: float
-    compaction_ratio: float
     sinkage_band: tuple
 
     def psd(self, amplitude):
-        """One-sided PSD per Hz of a band amplitude of this solution [unit^2/Hz]."""
+        """One-sided PSD per Hz of a band amplitude of this solution [unit^2/Hz].
+
+        Parameters
+        ----------
+        amplitude : numpy.ndarray
+            Complex band amplitude on this solution's grid [unit].
+
+        Returns
+        -------
+        numpy.ndarray
+            |amplitude|^2 / (2 delta_f) [unit^2/Hz].
+        """
         return np.abs(amplitude) ** 2 / (2.0 * self.delta_f)
+
+
+@dataclass(frozen=True)
+class LinearSolution(Solution):
+    """The linear solve (eqs 10-33): :class:`Solution` and the compaction ratio eps_c/eps_e [-]."""
+
+    compaction_ratio: float
 
 
 def solve(frequency, *, soil, vehicle, radius, speed, roughness_params, sinkage_band,
@@ -132,11 +207,8 @@ def solve(frequency, *, soil, vehicle, radius, speed, roughness_params, sinkage_
     -------
     LinearSolution
     """
-    f = np.asarray(frequency, float)
-    omega = 2.0 * np.pi * f
-    delta_f = roughness.log_bin_widths(f)
-    S_YY = roughness.temporal_psd(f, speed=speed, radius=radius, **roughness_params)
-    Y = roughness.band_amplitude(S_YY, delta_f)
+    inp = input_spectrum(frequency, speed=speed, radius=radius, roughness_params=roughness_params)
+    f, omega, delta_f, S_YY, Y = inp.frequency, inp.omega, inp.delta_f, inp.S_YY, inp.Y
     alpha = halfspace.receptance(
         f, c_p=float(soil.c_p), c_s=float(soil.c_s), rho=float(soil.rho), radius=radius,
         method=receptance_method,

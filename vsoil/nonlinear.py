@@ -70,8 +70,15 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import special
 
-from . import halfspace, roughness
-from .linear import band_mean_square, passage_cycles, system_stiffness
+from . import halfspace
+from .checks import rheology_parameters
+from .linear import (
+    Solution,
+    band_mean_square,
+    input_spectrum,
+    passage_cycles,
+    system_stiffness,
+)
 
 __all__ = [
     "PHI_READINGS",
@@ -120,20 +127,6 @@ class NonConvergenceWarning(UserWarning):
 # ---------------------------------------------------------------------------
 # parameter checks
 # ---------------------------------------------------------------------------
-
-
-def _check_rheology(a, B, m):
-    """Validate (a, B, m) of eq (36); ``ValueError`` naming the parameter."""
-    out = []
-    for name, value in (("a", a), ("B", B)):
-        v = float(value)
-        if not math.isfinite(v) or v <= 0:
-            raise ValueError(f"rheology.{name} must be finite and > 0, got {value!r}")
-        out.append(v)
-    mv = float(m)
-    if not math.isfinite(mv) or not 0.0 <= mv <= 1.0:
-        raise ValueError(f"rheology.m must lie in [0, 1], got {m!r}")
-    return out[0], out[1], mv
 
 
 def _check_phi(phi):
@@ -195,7 +188,7 @@ def dissipation_density(sigma, omega, *, a, B, m):
     a, B, m : float
         Rheological parameters, a [1/Pa], B [s^-1 (Pa/s)^-m], m [-].
     """
-    a, B, m = _check_rheology(a, B, m)
+    a, B, m = rheology_parameters(a, B, m)
     sigma = np.abs(np.asarray(sigma, float))
     return 0.5 * a * B * sigma ** (2.0 + m) * np.asarray(omega, float) ** m * np.cos(m * np.pi / 2.0)
 
@@ -229,7 +222,7 @@ def literal_dissipation_density(sigma, omega, *, a, B, m, leading_only=False, te
     terms : int
         Number of series terms (the series converges like that of sinh).
     """
-    a, B, m = _check_rheology(a, B, m)
+    a, B, m = rheology_parameters(a, B, m)
     s0 = np.abs(np.asarray(sigma, float))
     x = a * s0
     total = np.zeros(np.broadcast(x, np.asarray(omega)).shape)
@@ -282,7 +275,7 @@ def total_dissipation(force, omega, *, a, B, m, radius, phi="exact"):
     phi : {"exact", "approx"}
         Angular factor reading (eq 42).
     """
-    a, B, m = _check_rheology(a, B, m)
+    a, B, m = rheology_parameters(a, B, m)
     G = geometry_factor(m, radius, phi)
     F = np.abs(np.asarray(force))
     return 0.5 * a * B * np.asarray(omega, float) ** m * np.cos(m * np.pi / 2.0) * G * F ** (2.0 + m)
@@ -304,7 +297,7 @@ def equivalent_damping(force, omega, *, a, B, m, radius, phi="exact"):
     Infinite (no compaction damping) at |F| = 0 for m > 0, and at m = 1 where
     cos(m pi/2) = 0. Parameters as in :func:`total_dissipation`.
     """
-    a, B, m = _check_rheology(a, B, m)
+    a, B, m = rheology_parameters(a, B, m)
     denom = (a * B * np.cos(m * np.pi / 2.0) * geometry_factor(m, radius, phi)
              * np.abs(np.asarray(force)) ** m * np.asarray(omega, float) ** m)
     with np.errstate(divide="ignore"):
@@ -319,7 +312,7 @@ def dashpot_receptance(force, omega, *, a, B, m, radius, phi="exact"):
     Finite everywhere (0 where C_eq is infinite). Parameters as in
     :func:`total_dissipation`.
     """
-    a, B, m = _check_rheology(a, B, m)
+    a, B, m = rheology_parameters(a, B, m)
     beta = _beta(omega, a=a, B=B, m=m, radius=radius, phi=phi)
     return -1j * beta * np.abs(np.asarray(force)) ** m
 
@@ -474,7 +467,7 @@ def iterate_contact_force(Y, K_veh, alpha_hs, omega, *, a, B, m, radius, phi="ex
     criterion bounds the error: :math:`|\ln|F_k| - \ln|F^*|| \le
     \frac{mq}{1-mq}\,\text{tol}`.
     """
-    a, B, m = _check_rheology(a, B, m)
+    a, B, m = rheology_parameters(a, B, m)
     if on_failure not in ("raise", "flag"):
         raise ValueError(f"on_failure must be 'raise' or 'flag', got {on_failure!r}")
     if not tolerance > 0 or int(max_iterations) < 1:
@@ -544,7 +537,7 @@ def contraction_factor(force, K_veh, alpha_hs, omega, *, a, B, m, radius, phi="e
 
     The error of ln|F| is multiplied by about -mq per pass.
     """
-    a, B, m = _check_rheology(a, B, m)
+    a, B, m = rheology_parameters(a, B, m)
     A = np.asarray(alpha_hs, complex) + 1.0 / np.asarray(K_veh, complex)
     s = _beta(omega, a=a, B=B, m=m, radius=radius, phi=phi) * np.abs(np.asarray(force)) ** m
     u = s - A.imag
@@ -575,7 +568,7 @@ def solve_force_bracketed(Y, K_veh, alpha_hs, omega, *, a, B, m, radius, phi="ex
         If the step in ln|F| (or the bracket) does not fall below
         ``tolerance * (1 + |ln|F||)``.
     """
-    a, B, m = _check_rheology(a, B, m)
+    a, B, m = rheology_parameters(a, B, m)
     Y = np.abs(np.asarray(Y, float))
     A = _passive_A(alpha_hs, K_veh)
     beta = _beta(omega, a=a, B=B, m=m, radius=radius, phi=phi) * np.ones_like(Y)
@@ -671,39 +664,18 @@ def _statistical_iteration(S_YY, f, K_veh, alpha_hs, omega, *, a, B, m, radius, 
 
 
 @dataclass(frozen=True)
-class NonlinearSolution:
+class NonlinearSolution(Solution):
     """Arrays of the non-linear solve over ``frequency`` [Hz] (SI units).
 
-    Same band-amplitude / PSD conventions as :class:`vsoil.linear.LinearSolution`.
-    Extra fields: ``C_eq`` [N s/m] and ``F_amplitude`` [N] (the amplitude that
-    entered it), ``Y_hs`` (elastic half-space part of Y_soil) [m], ``eta_equivalent``
+    The fields of :class:`vsoil.linear.Solution` (same band-amplitude / PSD conventions),
+    and: ``Y_hs`` (elastic half-space part of Y_soil) [m], ``C_eq`` [N s/m] and
+    ``F_amplitude`` [N] (the amplitude that entered it), ``eta_equivalent``
     = Im K_soil / Re K_soil [-], ``eta_compaction`` (:func:`compaction_loss_factor`),
     per-frequency ``iterations``, ``converged``, ``contraction`` (local mq), and
     iteration statistics.
     """
 
-    frequency: np.ndarray
-    delta_f: np.ndarray
-    S_YY: np.ndarray
-    Y: np.ndarray
-    alpha: np.ndarray
-    K_soil: np.ndarray
-    K_veh: np.ndarray
-    K_sys: np.ndarray
-    F: np.ndarray
-    Y_soil: np.ndarray
     Y_hs: np.ndarray
-    Y_veh: np.ndarray
-    Y_unsprung: np.ndarray
-    Y_sprung: np.ndarray
-    Y_c: np.ndarray
-    z: np.ndarray
-    Y_sprung_rigid: np.ndarray
-    Y_unsprung_rigid: np.ndarray
-    S_zz: np.ndarray
-    z_rms_df: float
-    z_rms_domega: float
-    sinkage_band: tuple
     C_eq: np.ndarray
     F_amplitude: np.ndarray
     eta_equivalent: np.ndarray
@@ -720,10 +692,6 @@ class NonlinearSolution:
     max_a_sigma: float
     F_rms: float
     info: dict = field(default_factory=dict)
-
-    def psd(self, amplitude):
-        """One-sided PSD per Hz of a band amplitude of this solution [unit^2/Hz]."""
-        return np.abs(amplitude) ** 2 / (2.0 * self.delta_f)
 
     @property
     def iteration_stats(self):
@@ -791,13 +759,10 @@ def solve(frequency, *, soil, vehicle, radius, speed, roughness_params, sinkage_
     for key in ("a", "B", "m"):
         if key not in rheology:
             raise ValueError(f"rheology.{key}: missing")
-    a, B, m = _check_rheology(rheology["a"], rheology["B"], rheology["m"])
+    a, B, m = rheology_parameters(rheology["a"], rheology["B"], rheology["m"])
     pars = dict(a=a, B=B, m=m, radius=float(radius), phi=phi)
-    f = np.asarray(frequency, float)
-    omega = 2.0 * np.pi * f
-    delta_f = roughness.log_bin_widths(f)
-    S_YY = roughness.temporal_psd(f, speed=speed, radius=radius, **roughness_params)
-    Y = roughness.band_amplitude(S_YY, delta_f)
+    inp = input_spectrum(frequency, speed=speed, radius=radius, roughness_params=roughness_params)
+    f, omega, delta_f, S_YY, Y = inp.frequency, inp.omega, inp.delta_f, inp.S_YY, inp.Y
     alpha = halfspace.receptance(f, c_p=float(soil.c_p), c_s=float(soil.c_s), rho=float(soil.rho),
                                  radius=radius, method=receptance_method)
     K_veh = vehicle.dynamic_stiffness(omega)

@@ -41,6 +41,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq, least_squares
 
 from .checks import positive_scalar as _positive_scalar
+from .checks import rheology_parameters
 from .soil import compaction_strain_proctor  # noqa: F401  (re-exported for fit targets)
 
 #: Hammer mass of the modified Proctor test [kg] ([1] App. A).
@@ -58,32 +59,6 @@ EULER_SCHEMES = ("euler", "euler_implicit")
 
 
 # --------------------------------------------------------------------------- checks
-def check_rheology_parameters(a, B, m):
-    """Validate the rheological parameters of eq (36).
-
-    Raises ``ValueError`` naming the offending parameter when ``a <= 0``,
-    ``B <= 0``, ``m`` outside ``[0, 1]`` or any value is not finite.
-    Returns ``(a, B, m)`` as floats.
-    """
-    out = []
-    for name, value in (("a", a), ("B", B)):
-        try:
-            v = float(value)
-        except (TypeError, ValueError):
-            raise ValueError(f"rheological parameter {name} must be a number, got {value!r}")
-        if not math.isfinite(v) or v <= 0:
-            raise ValueError(f"rheological parameter {name} must be finite and > 0, got {value!r}")
-        out.append(v)
-    try:
-        mv = float(m)
-    except (TypeError, ValueError):
-        raise ValueError(f"rheological exponent m must be a number, got {m!r}")
-    if not math.isfinite(mv) or mv < 0 or mv > 1:
-        raise ValueError(f"rheological exponent m must lie in [0, 1], got {m!r}")
-    out.append(mv)
-    return tuple(out)
-
-
 def _sinhc(x):
     """sinh(x)/x, with the limit 1 at x = 0 [-]."""
     return math.sinh(x) / x if x != 0.0 else 1.0
@@ -121,7 +96,7 @@ def keedwell_rate(sigma, sigma_dot, *, a, B, m):
     implemented (EQUATIONS.md, ambiguity at (36)). At ``m = 0`` numpy's
     ``0**0 = 1`` makes the rate independent of :math:`\dot\sigma` (static creep).
     """
-    a, B, m = check_rheology_parameters(a, B, m)
+    a, B, m = rheology_parameters(a, B, m)
     sigma = np.asarray(sigma, dtype=float)
     sigma_dot = np.asarray(sigma_dot, dtype=float)
     return B * np.abs(sigma_dot) ** m * np.sinh(a * sigma)
@@ -152,7 +127,7 @@ def force_to_stress_parameters(a_force, B_force, m, *, area, height):
     tuple of float
         ``(a, B)`` in [1/Pa] and [s^-1 (Pa/s)^-m].
     """
-    a_force, B_force, m = check_rheology_parameters(a_force, B_force, m)
+    a_force, B_force, m = rheology_parameters(a_force, B_force, m)
     area = _positive_scalar("area", area)
     height = _positive_scalar("height", height)
     return a_force * area, B_force * area**m / height
@@ -294,7 +269,7 @@ class ProctorHistory:
 
 
 def _proctor_setup(a, B, m, D, hammer_mass, impact_velocity, mould_diameter, mould_height):
-    a, B, m = check_rheology_parameters(a, B, m)
+    a, B, m = rheology_parameters(a, B, m)
     M = _positive_scalar("hammer_mass", hammer_mass)
     v0 = _positive_scalar("impact_velocity", impact_velocity)
     k, area = proctor_spring_rate(D, mould_diameter, mould_height)
@@ -621,7 +596,7 @@ def fit_proctor_a(
     a_start = _positive_scalar("a_start", a_start)
     if B is not None:
         B = _positive_scalar("B", B)
-    check_rheology_parameters(1.0, 1.0, m)
+    rheology_parameters(1.0, 1.0, m)
     cache = {}
 
     def resid(loga):
@@ -684,7 +659,7 @@ def oedometer_force_controlled(t, *, phi, a, B, m, k_sample, form="zero_start"):
     numpy.ndarray
         Compression :math:`x` [m].
     """
-    a, B, m = check_rheology_parameters(a, B, m)
+    a, B, m = rheology_parameters(a, B, m)
     phi = _positive_scalar("phi", phi)
     k_sample = _positive_scalar("k_sample", k_sample)
     if form not in ("zero_start", "printed"):
@@ -738,7 +713,7 @@ def oedometer_displacement_controlled(F, *, psi, a, B, m):
     numpy.ndarray
         Compression :math:`x` [m].
     """
-    a, B, m = check_rheology_parameters(a, B, m)
+    a, B, m = rheology_parameters(a, B, m)
     if m == 0:
         raise ValueError("rheological exponent m must be > 0 in eq (B-8) (it enters as 1/m)")
     psi = _positive_scalar("psi", psi)
@@ -896,7 +871,7 @@ def fit_oedometer(curves, *, kind="force", k_sample=None, x0=None, monotonic_tol
         if key in x0:
             _positive_scalar(f"x0['{key}']", x0[key])
     if "m" in x0:
-        check_rheology_parameters(1.0, 1.0, x0["m"])
+        rheology_parameters(1.0, 1.0, x0["m"])
 
     if kind == "force" and single_rate:
         return _fit_force_single_rate(data, k_sample, x0)

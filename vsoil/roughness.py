@@ -25,6 +25,35 @@ def critical_frequency(speed, radius):
     return np.asarray(speed, float) / (2.0 * np.asarray(radius, float))
 
 
+def contact_filter_fraction(frequency, f_crit, contact_filter):
+    """How far above f_crit the exponent of eq (35) has moved towards n_filtered [-].
+
+    Readings of eq (35): (a) (f - f_crit)/(10 f_crit), (b) f/(10 f_crit),
+    (c) (f - f_crit)/(9 f_crit); the exponent is n + fraction (n_filtered - n) for
+    f >= f_crit.
+
+    Parameters
+    ----------
+    frequency : array_like
+        Frequency [Hz].
+    f_crit : array_like
+        Critical frequency V/(2r) [Hz] (:func:`critical_frequency`), broadcast against it.
+    contact_filter : {"a", "b", "c"}
+        Reading of eq (35).
+
+    Returns
+    -------
+    numpy.ndarray
+        The fraction [-].
+    """
+    f = frequency
+    if contact_filter == "a":
+        return (f - f_crit) / (10.0 * f_crit)
+    if contact_filter == "b":
+        return f / (10.0 * f_crit)
+    return (f - f_crit) / (9.0 * f_crit)
+
+
 def roughness_exponent(frequency, *, n, f_crit, contact_filter="a", n_filtered=5.0):
     """Exponent b(f) of the roughness PSD, eq (35) [-].
 
@@ -43,12 +72,7 @@ def roughness_exponent(frequency, *, n, f_crit, contact_filter="a", n_filtered=5
     f = np.asarray(frequency, float)
     if contact_filter == "none":
         return np.full_like(f, float(n))
-    if contact_filter == "a":
-        frac = (f - f_crit) / (10.0 * f_crit)
-    elif contact_filter == "b":
-        frac = f / (10.0 * f_crit)
-    else:
-        frac = (f - f_crit) / (9.0 * f_crit)
+    frac = contact_filter_fraction(f, f_crit, contact_filter)
     return np.where(f < f_crit, float(n), n + frac * (n_filtered - n))
 
 

@@ -66,7 +66,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import optimize, signal
 
-from .seismic import MIN_RECORD_SAMPLES, uniform_time_step
+from .seismic import MIN_RECORD_SAMPLES, tukey_window, uniform_time_step
 from .soil import rayleigh_speed_ratio
 
 #: Heisey et al. (1982) wavelength limits, in units of the receiver spacing.
@@ -105,17 +105,6 @@ def _trace(name, v, n):
     if not np.all(np.isfinite(v)):
         raise ValueError(f"{name} contains NaN or inf")
     return v
-
-
-def _tukey(n, alpha):
-    # same taper as vsoil.seismic.spectra_from_records
-    w = np.ones(n)
-    L = int(math.floor(alpha * (n - 1) / 2.0))
-    if L > 0:
-        ramp = 0.5 * (1 - np.cos(np.pi * np.arange(L) / L))
-        w[:L] = ramp
-        w[n - L:] = ramp[::-1]
-    return w
 
 
 def _noise_power(t, dt, v, w, f, noise_window):
@@ -234,7 +223,7 @@ def phase_velocity(t, v1, v2, x1, x2, *, noise_window=None, snr_min=10.0,
     lam_lo, lam_hi = (float(v) for v in wavelength_limits)
     if not 0 <= lam_lo < lam_hi:
         raise ValueError(f"wavelength_limits must satisfy 0 <= a < b, got {wavelength_limits}")
-    w = _tukey(n, tukey_alpha)
+    w = tukey_window(n, tukey_alpha)
     V1 = np.fft.rfft(a * w, axis=1)[:, 1:] * dt
     V2 = np.fft.rfft(b * w, axis=1)[:, 1:] * dt
     f = np.fft.rfftfreq(n, dt)[1:]

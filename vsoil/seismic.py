@@ -28,6 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .checks import positive, series
 from .checks import positive_scalar as _positive_scalar
 
 #: Minimum number of samples in a geophone record.
@@ -36,21 +37,6 @@ MIN_RECORD_SAMPLES = 16
 
 class NearFieldWarning(UserWarning):
     """A receiver is closer to the source than about one Rayleigh wavelength."""
-
-
-def _as_1d(name, x, *, positive=False):
-    x = np.asarray(x, dtype=float)
-    if x.ndim == 0:
-        x = x[None]
-    if x.ndim != 1:
-        raise ValueError(f"{name} must be 1-D, got shape {x.shape}")
-    if x.size == 0:
-        raise ValueError(f"{name} is empty")
-    if not np.all(np.isfinite(x)):
-        raise ValueError(f"{name} contains NaN or inf")
-    if positive and np.any(x <= 0):
-        raise ValueError(f"{name} must be > 0")
-    return x
 
 
 def rayleigh_wavelength(f, c_r):
@@ -63,7 +49,7 @@ def rayleigh_wavelength(f, c_r):
     c_r : float
         Rayleigh speed [m/s].
     """
-    return _positive_scalar("c_r", c_r) / _as_1d("f", f, positive=True)
+    return _positive_scalar("c_r", c_r) / positive("f", series("f", f, promote_scalar=True))
 
 
 def check_near_field(x1, f_min, c_r, *, factor=1.0):
@@ -121,9 +107,9 @@ def attenuation_from_spectra(f, v1, v2, x1, x2, spreading_exponent=-0.5, *, c_r=
     numpy.ndarray
         :math:`\alpha(f)` [1/m]; positive for material damping.
     """
-    f = _as_1d("f", f, positive=True)
-    v1 = _as_1d("v1", v1)
-    v2 = _as_1d("v2", v2)
+    f = positive("f", series("f", f, promote_scalar=True))
+    v1 = series("v1", v1, promote_scalar=True)
+    v2 = series("v2", v2, promote_scalar=True)
     if v1.shape != f.shape or v2.shape != f.shape:
         raise ValueError(f"v1 {v1.shape} and v2 {v2.shape} must have the shape of f {f.shape}")
     if np.any(v1 <= 0) or np.any(v2 <= 0):
@@ -161,8 +147,8 @@ def loss_factor_from_attenuation(alpha, f, c_r):
     numpy.ndarray
         :math:`\eta(f)` [-].
     """
-    f = _as_1d("f", f, positive=True)
-    alpha = _as_1d("alpha", alpha)
+    f = positive("f", series("f", f, promote_scalar=True))
+    alpha = series("alpha", alpha, promote_scalar=True)
     if alpha.shape != f.shape:
         raise ValueError(f"alpha {alpha.shape} must have the shape of f {f.shape}")
     c_r = _positive_scalar("c_r", c_r)
@@ -171,7 +157,7 @@ def loss_factor_from_attenuation(alpha, f, c_r):
 
 def attenuation_from_loss_factor(eta, f, c_r):
     r"""Inverse of eq (C-2): :math:`\alpha = \eta k/2 = \pi f\eta/c_R` [1/m]."""
-    f = _as_1d("f", f, positive=True)
+    f = positive("f", series("f", f, promote_scalar=True))
     eta = np.broadcast_to(np.asarray(eta, float), f.shape)
     return eta * np.pi * f / _positive_scalar("c_r", c_r)
 
@@ -225,8 +211,8 @@ def fit_m_from_loss_factor(f, eta):
     -------
     MFit
     """
-    f = _as_1d("f", f, positive=True)
-    eta = _as_1d("eta", eta)
+    f = positive("f", series("f", f, promote_scalar=True))
+    eta = series("eta", eta, promote_scalar=True)
     if eta.shape != f.shape:
         raise ValueError(f"eta {eta.shape} must have the shape of f {f.shape}")
     if np.any(eta <= 0):
@@ -280,11 +266,11 @@ def m_from_spectra(f, v1, v2, x1, x2, c_r, *, f_range=None, spreading_exponent=-
     -------
     SeismicMResult
     """
-    f = _as_1d("f", f)
+    f = series("f", f, promote_scalar=True)
     if np.any(f < 0):
         raise ValueError("f must be >= 0")
-    v1 = _as_1d("v1", v1)
-    v2 = _as_1d("v2", v2)
+    v1 = series("v1", v1, promote_scalar=True)
+    v2 = series("v2", v2, promote_scalar=True)
     if v1.shape != f.shape or v2.shape != f.shape:
         raise ValueError(f"v1 {v1.shape} and v2 {v2.shape} must have the shape of f {f.shape}")
     sel = f > 0  # drop the DC bin of an FFT
@@ -328,7 +314,7 @@ def surface_wave_amplitude(f, x, *, c_r, eta, spreading_exponent=-0.5, source=1.
     x_ref : float
         Reference distance [m].
     """
-    f = _as_1d("f", f, positive=True)
+    f = positive("f", series("f", f, promote_scalar=True))
     x = _positive_scalar("x", x)
     eta_v = eta(f) if callable(eta) else np.broadcast_to(np.asarray(eta, float), f.shape)
     alpha = attenuation_from_loss_factor(eta_v, f, c_r)
@@ -365,8 +351,8 @@ def synthetic_geophone_records(t, offsets, *, c_r, eta, source_spectrum, spreadi
     numpy.ndarray
         Records, shape ``(len(offsets), len(t))`` [m/s].
     """
-    t = _as_1d("t", t)
-    offsets = _as_1d("offsets", offsets, positive=True)
+    t = series("t", t, promote_scalar=True)
+    offsets = positive("offsets", series("offsets", offsets, promote_scalar=True))
     dt = uniform_time_step(t)
     n = t.size
     f = np.fft.rfftfreq(n, dt)
@@ -392,6 +378,32 @@ def uniform_time_step(t):
     if np.max(np.abs(d - dt)) > 1e-6 * dt:
         raise ValueError("t must be uniformly sampled (constant time step)")
     return dt
+
+
+def tukey_window(n, alpha):
+    """Tapered-flat (Tukey) window of ``n`` samples with cosine ramps over ``alpha`` of it.
+
+    Parameters
+    ----------
+    n : int
+        Number of samples.
+    alpha : float
+        Fraction of the window in the two cosine ramps together, in [0, 1] [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        The window, shape ``(n,)`` [-].
+    """
+    if not 0 <= alpha <= 1:
+        raise ValueError("tukey_alpha must lie in [0, 1]")
+    w = np.ones(n)
+    L = int(math.floor(alpha * (n - 1) / 2.0))
+    if L > 0:
+        ramp = 0.5 * (1 - np.cos(np.pi * np.arange(L) / L))
+        w[:L] = ramp
+        w[n - L:] = ramp[::-1]
+    return w
 
 
 def spectra_from_records(t, records, offsets, *, window="tukey", tukey_alpha=0.1, nfft=None):
@@ -430,7 +442,7 @@ def spectra_from_records(t, records, offsets, *, window="tukey", tukey_alpha=0.1
     offsets : numpy.ndarray
         The offsets [m].
     """
-    t = _as_1d("t", t)
+    t = series("t", t, promote_scalar=True)
     dt = uniform_time_step(t)
     records = np.asarray(records, dtype=float)
     if records.ndim == 1:
@@ -442,19 +454,12 @@ def spectra_from_records(t, records, offsets, *, window="tukey", tukey_alpha=0.1
     if not np.all(np.isfinite(records)):
         bad = np.where(~np.all(np.isfinite(records), axis=1))[0].tolist()
         raise ValueError(f"records contain NaN or inf (records {bad})")
-    offsets = _as_1d("offsets", offsets, positive=True)
+    offsets = positive("offsets", series("offsets", offsets, promote_scalar=True))
     if offsets.size != records.shape[0]:
         raise ValueError(f"{offsets.size} offsets for {records.shape[0]} records")
     n = t.size
     if window == "tukey":
-        if not 0 <= tukey_alpha <= 1:
-            raise ValueError("tukey_alpha must lie in [0, 1]")
-        w = np.ones(n)
-        L = int(math.floor(tukey_alpha * (n - 1) / 2.0))
-        if L > 0:
-            ramp = 0.5 * (1 - np.cos(np.pi * np.arange(L) / L))
-            w[:L] = ramp
-            w[n - L:] = ramp[::-1]
+        w = tukey_window(n, tukey_alpha)
     elif window == "hann":
         w = np.hanning(n)
     elif window == "boxcar":

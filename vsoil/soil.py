@@ -17,6 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .checks import positive
+
 #: Gravitational acceleration used by the paper (Table 1) [m/s^2].
 G_PAPER = 9.8
 #: Specific energy per blow of the modified Proctor test, 0.022 J/cm^3 [J/m^3] ([1] 2.1.1).
@@ -27,21 +29,14 @@ PROCTOR_BLOWS = 125
 KN_PER_M3 = 1.0e3
 
 
-def _positive(name, value):
-    value = np.asarray(value, dtype=float)
-    if not np.all(np.isfinite(value)) or np.any(value <= 0):
-        raise ValueError(f"{name} must be a finite positive number, got {value!r}")
-    return value
-
-
 def check_wave_speeds(c_p, c_s, *, allow_negative_poisson=False):
     """Validate a P/S wave-speed pair and return them as float arrays [m/s].
 
     Raises ``ValueError`` when c_S >= c_P (no elastic solid), or when
     c_P/c_S < sqrt(2) (negative Poisson's ratio), unless explicitly allowed.
     """
-    c_p = _positive("c_p", c_p)
-    c_s = _positive("c_s", c_s)
+    c_p = positive("c_p", c_p)
+    c_s = positive("c_s", c_s)
     if np.any(c_s >= c_p):
         raise ValueError(f"c_s ({c_s}) must be smaller than c_p ({c_p}) m/s")
     if not allow_negative_poisson and np.any(c_p / c_s < np.sqrt(2.0)):
@@ -68,8 +63,8 @@ def compaction_strain_proctor(dry_unit_weight, max_dry_unit_weight, blows=PROCTO
 
     The two specific weights only enter as a ratio, so any common unit works.
     """
-    gd = _positive("dry_unit_weight", dry_unit_weight)
-    gmax = _positive("max_dry_unit_weight", max_dry_unit_weight)
+    gd = positive("dry_unit_weight", dry_unit_weight)
+    gmax = positive("max_dry_unit_weight", max_dry_unit_weight)
     if np.any(gd > gmax):
         raise ValueError(
             f"dry_unit_weight ({gd}) exceeds max_dry_unit_weight ({gmax}): "
@@ -210,7 +205,7 @@ def characterize(
             "dry_unit_weight equals max_dry_unit_weight: the soil is fully compacted, "
             "eq (9) gives a zero loss factor and the sinkage model is void"
         )
-    specific_energy = _positive("specific_energy", specific_energy)
+    specific_energy = positive("specific_energy", specific_energy)
     gamma_d = np.asarray(dry_unit_weight, float) * KN_PER_M3
     gamma = gamma_d * (1.0 + w / 100.0) if density_reading == "wet" else gamma_d
     rho = gamma / g

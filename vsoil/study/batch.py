@@ -40,7 +40,7 @@ import numpy as np
 from scipy import interpolate, special
 
 from .. import halfspace
-from ..roughness import CONTACT_FILTERS, log_bin_widths
+from ..roughness import CONTACT_FILTERS, contact_filter_fraction, log_bin_widths
 from ..vehicle import MODELS, vehicle_from_config
 from .config import case_frequencies, validate_case
 from .stages import characterize_case
@@ -521,12 +521,7 @@ def _roughness_psd(f, prep):
         if rows.size == 0:
             continue
         fc = f_crit[rows]
-        if filt == "a":
-            frac = (f - fc) / (10.0 * fc)
-        elif filt == "b":
-            frac = f / (10.0 * fc)
-        else:
-            frac = (f - fc) / (9.0 * fc)
+        frac = contact_filter_fraction(f, fc, filt)
         b[rows] = np.where(f < fc, n[rows], n[rows] + frac * (n_f[rows] - n[rows]))
     bad = set(kind.tolist()) - set(CONTACT_FILTERS)
     if bad:
