@@ -50,7 +50,7 @@ BAD_CASES = [
     ("vehicle.model", "tank", ["cases.ref_clay.vehicle.model", "is not one of"]),
     ("roughness.contact_filter", "z", ["cases.ref_clay.roughness.contact_filter", "is not one of"]),
     ("soil.water_content", -3, ["cases.ref_clay.soil.water_content", "minimum"]),
-    ("soil.colour", "grey", ["cases.ref_clay.soil", "Additional properties"]),
+    ("soil.colour", "grey", ["cases.ref_clay.soil.colour", "unknown key"]),
     ("vehicle.suspension_stiffness", 3e5, ["cases.ref_clay.vehicle", "not both"]),
     ("vehicle.suspension_damping_ratio", _DELETE, ["suspension_damping_ratio", "missing"]),
 ]

@@ -1,4 +1,6 @@
-"""The ``vsoil`` command line.
+"""The ``vsoil`` command line (also ``python -m vsoil``).
+
+``vsoil --version`` prints the version.
 
 ``vsoil review RECORDING.rrd [--time T] [--screenshot out.png] [--timeout S]``
 prints a table of what a Rerun recording holds (entities, components, time points,
@@ -39,7 +41,10 @@ def _positive(text):
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from vsoil import __version__
+
     p = argparse.ArgumentParser(prog="vsoil", description="vsoil command line tools")
+    p.add_argument("--version", action="version", version=f"vsoil {__version__}")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
     r = sub.add_parser(
         "review",

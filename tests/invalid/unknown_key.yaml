@@ -1,4 +1,4 @@
-# expect: Additional properties are not allowed ('colour' was unexpected)
+# expect: soil.colour: unknown key
 study: bad
 cases:
   site:

@@ -15,6 +15,7 @@ the minimum of 0``.
 from __future__ import annotations
 
 import copy
+import difflib
 import functools
 import re
 from importlib import resources
@@ -35,8 +36,54 @@ def load_schema():
     return yaml.safe_load(text)
 
 
-class _UniqueKeyLoader(yaml.SafeLoader):
-    """A safe YAML loader that rejects duplicated mapping keys (e.g. two cases of one name)."""
+#: Bounds of one config file: nodes after expanding every alias, and nesting depth.
+MAX_YAML_NODES = 200_000
+MAX_YAML_DEPTH = 40
+#: A name that becomes a path component (study, case, figure, sweep entry): matched in full.
+NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,99}")
+
+
+class _Loader(yaml.SafeLoader):
+    """A safe YAML loader with YAML 1.2 core-schema scalars and no duplicated keys.
+
+    PyYAML follows YAML 1.1, where ``025`` is octal 21, ``5:56`` is 356 (base 60),
+    ``yes``/``no``/``on``/``off`` are booleans and ``8.0e5`` is a string. Here scalars
+    resolve as in YAML 1.2's core schema (``true``/``false``, decimal, ``0o``/``0x``
+    integers, floats with or without a signed exponent, ``.inf``/``.nan``), and a
+    decimal integer with a leading zero is refused, since YAML 1.1 tools read it as
+    octal. Nothing else (no Python objects) is constructed.
+    """
+
+
+_Loader.yaml_implicit_resolvers = {}
+for _tag, _regexp, _first in (
+    ("tag:yaml.org,2002:bool", r"^(?:true|True|TRUE|false|False|FALSE)$", "tTfF"),
+    ("tag:yaml.org,2002:null", r"^(?:~|null|Null|NULL|)$", ["~", "n", "N", ""]),
+    ("tag:yaml.org,2002:int", r"^(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)$", "-+0123456789"),
+    ("tag:yaml.org,2002:float",
+     r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?"
+     r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$", "-+0123456789."),
+    ("tag:yaml.org,2002:merge", r"^<<$", "<"),
+):
+    _Loader.add_implicit_resolver(_tag, re.compile(_regexp), list(_first))
+
+
+def _construct_int(loader, node):
+    text = loader.construct_scalar(node)
+    sign, digits = (-1, text[1:]) if text[:1] == "-" else (1, text.lstrip("+"))
+    if digits.startswith(("0o", "0x")):
+        return sign * int(digits[2:], 8 if digits[1] == "o" else 16)
+    if len(digits) > 1 and digits[0] == "0":
+        raise ConfigError(f"line {node.start_mark.line + 1}: {text!r} has a leading zero, which YAML 1.1 "
+                          f"tools read as an octal number; write {sign * int(digits)} (or 0o{digits[1:]} for octal)")
+    return sign * int(digits)
+
+
+def _construct_float(loader, node):
+    text = loader.construct_scalar(node).lower()
+    if text.endswith((".inf", ".nan")):
+        return float(text.replace(".", ""))
+    return float(text)
 
 
 def _construct_mapping(loader, node, deep=False):
@@ -54,33 +101,125 @@ def _construct_mapping(loader, node, deep=False):
     return yaml.SafeLoader.construct_mapping(loader, node, deep=deep)
 
 
-_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
-# YAML 1.1 (PyYAML) reads 8.0e5 or 3e-4 without a signed exponent as a string;
-# accept the scientific notation every engineer writes.
-_UniqueKeyLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"
-               r"|^[-+]?\.[0-9_]+(?:[eE][-+]?[0-9]+)?$"),
-    list("-+0123456789."),
-)
+_Loader.add_constructor("tag:yaml.org,2002:int", _construct_int)
+_Loader.add_constructor("tag:yaml.org,2002:float", _construct_float)
+_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+
+
+def _expanded_size(node, memo, depth=0):
+    """Nodes of ``node`` with every alias expanded (an alias costs what it refers to)."""
+    if depth > MAX_YAML_DEPTH:
+        raise ConfigError(f"line {node.start_mark.line + 1}: nested deeper than {MAX_YAML_DEPTH} levels")
+    if id(node) in memo:
+        return memo[id(node)]
+    size = 1
+    if isinstance(node, yaml.MappingNode):
+        size += sum(_expanded_size(k, memo, depth + 1) + _expanded_size(v, memo, depth + 1) for k, v in node.value)
+    elif isinstance(node, yaml.SequenceNode):
+        size += sum(_expanded_size(v, memo, depth + 1) for v in node.value)
+    memo[id(node)] = size
+    return size
+
+
+def _unshared(data):
+    """A copy of loaded YAML data in which no two places share an object (aliases copied)."""
+    if isinstance(data, dict):
+        return {k: _unshared(v) for k, v in data.items()}
+    if isinstance(data, list):
+        return [_unshared(v) for v in data]
+    return data
+
+
+def _check_finite(data, parts=()):
+    """Refuse NaN and infinities (``.nan``, ``.inf``, ``1e400``) anywhere, naming the key."""
+    if isinstance(data, dict):
+        for k, v in data.items():
+            _check_finite(v, (*parts, k))
+    elif isinstance(data, list):
+        for i, v in enumerate(data):
+            _check_finite(v, (*parts, i))
+    elif isinstance(data, float) and not np.isfinite(data):
+        raise ConfigError(f"{_path(parts)}: {data!r} is not a finite number (NaN and infinities are "
+                          "refused; a literal such as 1e400 overflows to infinity)")
 
 
 def load_yaml(path):
-    """Load a YAML file safely (no object construction), rejecting duplicate keys."""
+    """Load one YAML config file safely and return plain, unshared data.
+
+    Safe loading (no object construction), YAML 1.2 numbers and booleans (see
+    :class:`_Loader`), one document per file, no duplicated keys, at most
+    :data:`MAX_YAML_NODES` nodes after alias expansion and :data:`MAX_YAML_DEPTH`
+    levels, no NaN or infinity. Aliases are copied, so changing one place never changes
+    another. Errors are :class:`ConfigError` naming the file (and line or key).
+    """
     path = Path(path)
+    if path.is_dir():
+        raise ConfigError(f"{path}: is a directory, not a config file")
     try:
         text = path.read_text()
+    except UnicodeDecodeError:
+        raise ConfigError(f"{path}: not a text file") from None
     except OSError as exc:
         raise ConfigError(f"{path}: cannot read ({exc.strerror})") from None
+    loader = _Loader(text)
     try:
-        data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
+        node = loader.get_single_node()
+        if node is None:
+            raise ConfigError("empty file")
+        size = _expanded_size(node, {})
+        if size > MAX_YAML_NODES:
+            raise ConfigError(f"{size} YAML nodes once aliases are expanded, more than the "
+                              f"{MAX_YAML_NODES} a study may have (an alias bomb?)")
+        data = loader.construct_document(node)
     except ConfigError as exc:
         raise ConfigError(f"{path}: {exc}") from None
+    except yaml.composer.ComposerError as exc:
+        if "single document" in str(exc):
+            raise ConfigError(f"{path}: holds several YAML documents ('---'); a config file is one "
+                              "document") from None
+        raise ConfigError(f"{path}: not valid YAML: {exc}") from None
     except yaml.YAMLError as exc:
         raise ConfigError(f"{path}: not valid YAML: {exc}") from None
-    if data is None:
-        raise ConfigError(f"{path}: empty file")
+    finally:
+        loader.dispose()
+    data = _unshared(data)
+    try:
+        _check_finite(data)
+    except ConfigError as exc:
+        raise ConfigError(f"{path}: {exc}") from None
     return data
+
+
+def merge_configs(paths):
+    """Load several config files and deep-merge them in order (later files win), as Snakemake
+    merges several ``--configfile``; mappings merge key by key, everything else is replaced.
+
+    Every file is loaded with :func:`load_yaml`, so no two cases share an object and an
+    override of one never changes another.
+    """
+    merged = {}
+    for path in paths:
+        _merge(merged, load_yaml(path))
+    return merged
+
+
+def _merge(base, extra):
+    for key, value in extra.items():
+        if isinstance(value, dict) and isinstance(base.get(key), dict):
+            _merge(base[key], value)
+        else:
+            base[key] = value
+    return base
+
+
+def check_name(where, name):
+    """Refuse a name that is to become a path component unless it matches :data:`NAME_PATTERN`
+    in full (letters, digits, ``_ . -``, starting with a letter or digit, at most 100)."""
+    if not isinstance(name, str) or not NAME_PATTERN.fullmatch(name):
+        raise ConfigError(f"{where}: {name!r} is not a valid name (letters, digits, '_', '.', '-', "
+                          "starting with a letter or digit, at most 100 characters; no path separators, "
+                          "control characters or '..')")
+    return name
 
 
 def _path(parts):
@@ -120,12 +259,28 @@ def _schema_errors(instance, schema):
     return sorted(validator.iter_errors(instance), key=lambda e: list(map(str, e.absolute_path)))
 
 
+def _error_lines(error, prefix, base):
+    """One message line per mistake; an unknown key gets a "did you mean" from the allowed keys."""
+    where = _path([*base, *error.absolute_path])
+    if error.validator == "additionalProperties" and isinstance(error.instance, dict):
+        allowed = sorted(error.schema.get("properties", {}))
+        unknown = [k for k in error.instance if k not in allowed]
+        if allowed and unknown:
+            lines = []
+            for key in unknown:
+                close = difflib.get_close_matches(str(key), allowed, n=1, cutoff=0.6)
+                hint = f"; did you mean {close[0]!r}?" if close else f"; allowed: {', '.join(allowed)}"
+                lines.append(f"{prefix}{_path([*base, *error.absolute_path, key])}: unknown key{hint}")
+            return lines
+    return [f"{prefix}{where}: {error.message}"]
+
+
 def _validated(instance, schema, prefix, base):
     """Schema-check ``instance`` (raising with every error's key path) and fill defaults."""
     errors = _schema_errors(instance, schema)
     if errors:
-        lines = [f"{prefix}{_path([*base, *e.absolute_path])}: {e.message}" for e in errors]
-        raise ConfigError("\n".join(lines))
+        lines = [line for e in errors for line in _error_lines(e, prefix, base)]
+        raise ConfigError("\n".join(dict.fromkeys(lines)))
     instance = copy.deepcopy(instance)
     _fill_defaults(instance, schema, schema)
     return instance
@@ -195,17 +350,25 @@ def _physics_checks(case, where, prefix):
              f"[{freq['min']}, {freq['max']}] Hz")
 
 
-def validate_study(study, *, source=None, base=None):
+def validate_study(study, *, source=None, base=None, check_sweep=True):
     """Validate a whole study mapping; return it with defaults filled in every case.
 
     With ``base`` (the config file's directory) the soil-test files it names must exist.
+    With ``check_sweep`` the sweep points are expanded and validated too; a caller that
+    expands them itself (the workflow, :func:`prepare_study`) passes False, so that each
+    point is validated once.
     """
     prefix = f"{source}: " if source else ""
     if not isinstance(study, dict):
         raise ConfigError(f"{prefix}<top level>: must be a mapping, got {type(study).__name__}")
+    for name, case in (study.get("cases") or {}).items() if isinstance(study.get("cases"), dict) else ():
+        if isinstance(case, dict) and "derived" in case:
+            raise ConfigError(f"{prefix}cases.{name}.derived: written by vsoil from raw site inputs "
+                              "(soil.seismic_survey, roughness.profile); a config may not set it")
     if base is not None:
         study = _resolve_raw_inputs(study, prefix, Path(base))
     study = _validated(study, load_schema(), prefix, [])
+    _check_names(study, prefix)
     for name, case in study["cases"].items():
         _physics_checks(case, f"cases.{name}", prefix)
         if base is not None:
@@ -217,7 +380,7 @@ def validate_study(study, *, source=None, base=None):
     for name in study.get("sweep", {}).get("sites", []):
         if name not in study["cases"]:
             raise ConfigError(f"{prefix}sweep.sites: unknown case {name!r}")
-    if "sweep" in study:
+    if "sweep" in study and check_sweep:
         from .sweep import expand_sweep
 
         try:
@@ -228,6 +391,51 @@ def validate_study(study, *, source=None, base=None):
         if name not in study["cases"]:
             raise ConfigError(f"{prefix}claims.{label}: unknown case {name!r}")
     return study
+
+
+def _check_names(study, prefix):
+    """Every name that becomes part of an output path matches :data:`NAME_PATTERN` in full."""
+    check_name(f"{prefix}study", study["study"])
+    for kind in ("cases", "figures"):
+        for name in study.get(kind, {}):
+            check_name(f"{prefix}{kind}.{name}", name)
+    for kind in ("vehicles", "loads"):
+        for name in study.get("sweep", {}).get(kind, {}) or {}:
+            check_name(f"{prefix}sweep.{kind}.{name}", name)
+
+
+def prepare_study(paths, *, base=None):
+    """What the workflow needs before any job: the validated study and its sweep points.
+
+    Parameters
+    ----------
+    paths : list of str or path-like
+        Config files, deep-merged in order (:func:`merge_configs`).
+    base : str or path-like, optional
+        Directory the data files named in the config are relative to (default: that of
+        the last file).
+
+    Returns
+    -------
+    raw : dict
+        The merged config as written (defaults not filled).
+    study : dict
+        The validated study (:func:`validate_study`).
+    points : dict
+        The validated sweep points (:func:`vsoil.study.sweep.expand_sweep`), each once.
+    """
+    from .sweep import expand_sweep
+
+    paths = [str(p) for p in paths]
+    source = ", ".join(paths)
+    base = Path(paths[-1]).resolve().parent if base is None else Path(base)
+    raw = merge_configs(paths)
+    study = validate_study(copy.deepcopy(raw), source=source, base=base, check_sweep=False)
+    try:
+        points = expand_sweep(study)
+    except ConfigError as exc:
+        raise ConfigError(f"{source}: {exc}") from None
+    return raw, study, points
 
 
 RAW_INPUTS = {

@@ -31,29 +31,43 @@ def expand_sweep(study):
     """All sweep points of a validated study: ``{name: (coords, case)}``.
 
     ``coords`` is ``{"site", "vehicle", "load", "speed"}``; ``case`` the base case with
-    the vehicle block, the load overrides and the speed applied, validated again
-    (``ConfigError`` naming the sweep entry on a bad combination).
+    the vehicle block, the load overrides and the speed applied. Each (site, vehicle,
+    load) combination is validated once (``ConfigError`` naming the sweep entry on a bad
+    combination); the speeds, positive by the schema, enter no other check once the
+    passage and soil tests are dropped. Two points whose names would coincide (e.g.
+    speeds 5.0 and 5.0000001, or vehicles ``t1.5`` and ``t1p5``) are refused, since
+    their results would overwrite each other.
     """
     sweep = study.get("sweep")
     if not sweep:
         return {}
     points = {}
     loads = sweep.get("loads") or {"base": {}}
-    for site, (vname, vehicle), (lname, load), speed in itertools.product(
-            sweep["sites"], sweep["vehicles"].items(), loads.items(), sweep["speeds"]):
+    for site, (vname, vehicle), (lname, load) in itertools.product(
+            sweep["sites"], sweep["vehicles"].items(), loads.items()):
         case = copy.deepcopy(study["cases"][site])
         case["vehicle"] = {**copy.deepcopy(vehicle), **load}
-        case["speed"] = float(speed)
+        case["speed"] = float(sweep["speeds"][0])
         for key in ("passage", "rheology_tests"):
             case.pop(key, None)  # a sweep point is a linear summary
-        name = point_name(site, vname, lname, float(speed))
-        where = f"sweep[{site}, {vname}, {lname}, {speed}]"
+        where = f"sweep[{site}, {vname}, {lname}]"
         try:
             case = validate_case(case, where=where)
         except ConfigError as exc:
-            raise ConfigError(f"sweep point {name}: {exc}") from None
-        points[name] = ({"site": site, "vehicle": vname, "load": lname, "speed": float(speed)}, case)
+            raise ConfigError(f"sweep point {point_name(site, vname, lname, case['speed'])}: {exc}") from None
+        for speed in sweep["speeds"]:
+            name = point_name(site, vname, lname, float(speed))
+            coords = {"site": site, "vehicle": vname, "load": lname, "speed": float(speed)}
+            if name in points:
+                raise ConfigError(f"sweep: points {_label(points[name][0])} and {_label(coords)} would "
+                                  f"both be named {name!r}; rename a vehicle or load, or space the speeds "
+                                  "further apart")
+            points[name] = (coords, {**copy.deepcopy(case), "speed": float(speed)})
     return points
+
+
+def _label(coords):
+    return f"[{coords['site']}, {coords['vehicle']}, {coords['load']}, {coords['speed']!r}]"
 
 
 def summarize_point(case, distances):
