@@ -199,7 +199,10 @@ def merge_configs(paths):
     """
     merged = {}
     for path in paths:
-        _merge(merged, load_yaml(path))
+        data = load_yaml(path)
+        if not isinstance(data, dict):
+            raise ConfigError(f"{path}: <top level>: must be a mapping, got {type(data).__name__}")
+        _merge(merged, data)
     return merged
 
 
@@ -252,10 +255,20 @@ def _resolve(ref, root):
     return node
 
 
-def _schema_errors(instance, schema):
+@functools.lru_cache(maxsize=1)
+def _validator_class():
+    """Draft 2020-12 with a strict ``integer``: 2008.0 is not an integer (JSON Schema says it
+    is, and a float seed or grid size would then crash a job)."""
     import jsonschema
 
-    validator = jsonschema.Draft202012Validator(schema)
+    base = jsonschema.Draft202012Validator
+    checker = base.TYPE_CHECKER.redefine(
+        "integer", lambda _, value: isinstance(value, int) and not isinstance(value, bool))
+    return jsonschema.validators.extend(base, type_checker=checker)
+
+
+def _schema_errors(instance, schema):
+    validator = _validator_class()(schema)
     return sorted(validator.iter_errors(instance), key=lambda e: list(map(str, e.absolute_path)))
 
 
@@ -342,12 +355,52 @@ def _physics_checks(case, where, prefix):
     freq = case["frequency"]
     if freq["max"] <= freq["min"]:
         fail("frequency.max", f"{freq['max']} Hz must exceed frequency.min = {freq['min']} Hz")
+    _cross_key_checks(case, fail)
     lo, hi = case["sinkage_band"]
     if not lo < hi:
         fail("sinkage_band", f"[{lo}, {hi}] Hz: the lower edge must be below the upper edge")
     if lo < freq["min"] or hi > freq["max"]:
         fail("sinkage_band", f"[{lo}, {hi}] Hz lies outside the solved range "
              f"[{freq['min']}, {freq['max']}] Hz")
+
+
+def _cross_key_checks(case, fail):
+    """Checks between keys that the schema cannot express, so that a valid case runs to its end."""
+    freq = case["frequency"]
+    way = case["wayside"]
+    for axis in ("x", "y"):
+        if not way[axis]["min"] < way[axis]["max"]:
+            fail(f"wayside.{axis}", f"min {way[axis]['min']} m must be below max {way[axis]['max']} m")
+    if way["y"]["min"] <= 0:
+        fail("wayside.y.min", f"{way['y']['min']} m: receivers must lie beside the path (distance > 0)")
+    if not way["f_min"] < way["f_max"]:
+        fail("wayside.f_min", f"{way['f_min']} Hz must be below wayside.f_max = {way['f_max']} Hz")
+    if way["f_min"] < freq["min"] or way["f_max"] > freq["max"]:
+        fail("wayside", f"band [{way['f_min']}, {way['f_max']}] Hz lies outside the solved range "
+             f"[{freq['min']}, {freq['max']}] Hz (frequency.min/max)")
+    for name, (rx, ry) in way["receivers"].items():
+        if abs(ry) < case["contact_radius"]:
+            fail(f"wayside.receivers.{name}", f"|y| = {abs(ry)} m is inside the contact patch "
+                 f"(radius {case['contact_radius']} m)")
+    if "passage" in case:
+        pas = case["passage"]
+        for key in ("field_x", "field_y"):
+            start, end, points = pas[key]
+            if not (float(points).is_integer() and points >= 2):
+                fail(f"passage.{key}", f"the third entry is the number of points, an integer >= 2; got {points}")
+            if not start < end:
+                fail(f"passage.{key}", f"start {start} m must be below end {end} m")
+        lo, hi = pas["field_band"]
+        nyquist = case["speed"] / (2.0 * pas["dx"])
+        if not lo < hi:
+            fail("passage.field_band", f"[{lo}, {hi}] Hz: the lower edge must be below the upper edge")
+        if hi > nyquist:
+            fail("passage.field_band", f"upper edge {hi} Hz exceeds the passage's Nyquist frequency "
+                 f"speed/(2 dx) = {nyquist:.1f} Hz")
+    tests = case.get("rheology_tests", {})
+    seismic = tests.get("seismic")
+    if seismic and not seismic["f_min"] < seismic["f_max"]:
+        fail("rheology_tests.seismic.f_min", f"{seismic['f_min']} Hz must be below f_max = {seismic['f_max']} Hz")
 
 
 def validate_study(study, *, source=None, base=None, check_sweep=True):
@@ -390,6 +443,9 @@ def validate_study(study, *, source=None, base=None, check_sweep=True):
     for label, name in study.get("claims", {}).items():
         if name not in study["cases"]:
             raise ConfigError(f"{prefix}claims.{label}: unknown case {name!r}")
+        if study["cases"][name]["vehicle"]["model"] != "quarter_car":
+            raise ConfigError(f"{prefix}claims.{label}: case {name!r} must have vehicle.model quarter_car "
+                              "(the paper's claims are about its bounce and hop)")
     return study
 
 
@@ -424,6 +480,7 @@ def prepare_study(paths, *, base=None):
     points : dict
         The validated sweep points (:func:`vsoil.study.sweep.expand_sweep`), each once.
     """
+    from .budget import check_budget
     from .sweep import expand_sweep
 
     paths = [str(p) for p in paths]
@@ -433,7 +490,8 @@ def prepare_study(paths, *, base=None):
     study = validate_study(copy.deepcopy(raw), source=source, base=base, check_sweep=False)
     try:
         points = expand_sweep(study)
-    except ConfigError as exc:
+        check_budget(study, len(points))
+    except ValueError as exc:
         raise ConfigError(f"{source}: {exc}") from None
     return raw, study, points
 
@@ -514,8 +572,8 @@ def _check_data_files(case, where, prefix, base):
 
 
 def load_study(path):
-    """Load and validate a study config file; errors name the file."""
-    return validate_study(load_yaml(path), source=str(path), base=Path(path).resolve().parent)
+    """Load and validate a study config file, sweep and budget included; errors name the file."""
+    return prepare_study([path])[1]
 
 
 def case_frequencies(case):

@@ -57,13 +57,27 @@ properties:
         additionalProperties: {type: object}
       speeds: {type: array, minItems: 1, uniqueItems: true, items: {$ref: "#/$defs/positive"}, description: "Vehicle speeds [m/s]."}
       distances: {type: array, minItems: 1, items: {$ref: "#/$defs/positive"}, default: [5.0, 10.0, 25.0], description: "Distances from the path of the PPV receivers [m]."}
+  budget:
+    type: object
+    additionalProperties: false
+    description: "Limits checked before any job against the estimated demand of each job (vsoil.study.budget)."
+    properties:
+      memory_gib: {$ref: "#/$defs/positive", description: "Peak memory one job may need [GiB] (default 8)."}
+      job_minutes: {$ref: "#/$defs/positive", description: "Wall time one job may take [min] (default 60)."}
+      jobs: {type: integer, minimum: 1, description: "Number of jobs a study may have (default 20000)."}
   claims:
     type: object
     description: >
       Optional: which case plays each input case of the paper's claims (targets.md),
       e.g. {REF-CLAY: ref_clay, LOAM: loam, CLAY-2MS-i: ..., CLAY-2MS-ii: ...}.
-      Without it no claims table is built.
-    additionalProperties: {type: string}
+      Without it no claims table is built; with it, all four roles are needed.
+    additionalProperties: false
+    required: [REF-CLAY, CLAY-2MS-i, CLAY-2MS-ii, LOAM]
+    properties:
+      REF-CLAY: {type: string}
+      CLAY-2MS-i: {type: string}
+      CLAY-2MS-ii: {type: string}
+      LOAM: {type: string}
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
   case:

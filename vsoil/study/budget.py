@@ -1,0 +1,157 @@
+"""Budgets: the memory and time each job of a study would take, checked before any job.
+
+Every job's demand is estimated from the grid sizes, time steps and sweep size of the
+config, with the simple models below (each a base cost plus a cost per element, the
+coefficients measured on a 2-core machine and rounded up), and compared with the study's
+``budget`` block (defaults: :data:`DEFAULT_BUDGET`). A study whose estimate exceeds the
+budget is refused before any job, with the estimate, the key that drives it and the budget
+key that would allow it. The estimates are upper-bound guides, not promises: they exist to
+stop a mistyped grid (``euler_dt: [1e-13]``, ``field_x: [-20, 70, 1e8]``) from asking
+for a terabyte or a month, not to schedule jobs.
+
+======================  ==========================================  ===================
+job                     drives the cost                             model
+======================  ==========================================  ===================
+linear / non-linear     ``frequency.points`` N                      2 kB, 0.5 ms per point
+rheology (Fig. A2)      ``euler_t_end / euler_dt`` steps S per dt   80 B, 16 us per step
+wayside maps            ``wayside.x.points * y.points`` receivers   200 B, 1 ms per receiver
+passage                 ``length / dx`` samples                     20 kB, 40 ms per sample
+passage field           ``field_x * field_y * frames`` values       32 B, 2 us per value
+sweep                   points (one job each)                       ``budget.jobs``
+======================  ==========================================  ===================
+
+Every job also costs :data:`BASE_MEMORY` (interpreter, numpy, scipy, xarray) and
+:data:`BASE_SECONDS`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+#: Budget of one study unless its config says otherwise: memory per job [GiB], wall time per
+#: job [min], number of jobs.
+DEFAULT_BUDGET = {"memory_gib": 8.0, "job_minutes": 60.0, "jobs": 20000}
+BASE_MEMORY = 400e6  # B
+BASE_SECONDS = 3.0  # s
+_GIB = 2.0**30
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """The estimated demand of one job.
+
+    Attributes
+    ----------
+    job : str
+        The job (stage and case).
+    key : str
+        The config key that drives the estimate.
+    memory : float
+        Peak memory [B].
+    seconds : float
+        Wall time [s].
+    """
+
+    job: str
+    key: str
+    memory: float
+    seconds: float
+
+
+def _grid_points(spec):
+    return int(spec["points"])
+
+
+def case_estimates(name, case):
+    """Estimates of the jobs of one validated case.
+
+    Parameters
+    ----------
+    name : str
+        Case name (for the messages).
+    case : dict
+        A validated case (:func:`vsoil.study.config.validate_case`).
+
+    Returns
+    -------
+    list of Estimate
+    """
+    where = f"cases.{name}"
+    n_f = int(case["frequency"]["points"])
+    out = [Estimate(f"linear {name}", f"{where}.frequency.points", 2e3 * n_f, 5e-4 * n_f)]
+    if "rheology" in case:
+        out.append(Estimate(f"nonlinear {name}", f"{where}.frequency.points", 2e3 * n_f, 5e-4 * n_f))
+    proctor = case.get("rheology_tests", {}).get("proctor")
+    if proctor and "rheology" in case:
+        steps = [proctor["euler_t_end"] / dt for dt in proctor["euler_dt"]]
+        out.append(Estimate(f"rheology {name}", f"{where}.rheology_tests.proctor.euler_dt",
+                            80.0 * max(steps), 16e-6 * sum(steps)))
+    way = case["wayside"]
+    receivers = _grid_points(way["x"]) * _grid_points(way["y"])
+    out.append(Estimate(f"wayside {name}", f"{where}.wayside.x/y.points", 200.0 * receivers, 1e-3 * receivers))
+    if "passage" in case:
+        p = case["passage"]
+        samples = p["length"] / p["dx"]
+        field = float(p["field_x"][2]) * float(p["field_y"][2]) * float(p["frames"])
+        out.append(Estimate(f"passage {name}", f"{where}.passage.length/dx", 2e4 * samples, 4e-2 * samples))
+        out.append(Estimate(f"passage {name} (field)", f"{where}.passage.field_x/field_y/frames",
+                            32.0 * field, 2e-6 * field))
+    return out
+
+
+def _format_bytes(b):
+    for unit, size in (("TiB", 2.0**40), ("GiB", _GIB), ("MiB", 2.0**20)):
+        if b >= size:
+            return f"{b / size:.3g} {unit}"
+    return f"{b:.0f} B"
+
+
+def _format_seconds(s):
+    for unit, size in (("days", 86400.0), ("h", 3600.0), ("min", 60.0)):
+        if s >= size:
+            return f"{s / size:.3g} {unit}"
+    return f"{s:.3g} s"
+
+
+def check_budget(study, n_sweep_points=0):
+    """Refuse a study whose jobs would exceed its budget; return the estimates otherwise.
+
+    Parameters
+    ----------
+    study : dict
+        A validated study (its ``budget`` block, if any, overrides :data:`DEFAULT_BUDGET`).
+    n_sweep_points : int
+        Number of sweep points (one job each).
+
+    Returns
+    -------
+    list of Estimate
+        Every job's estimate (the sweep points not listed one by one).
+
+    Raises
+    ------
+    ValueError
+        Naming the job, the key that drives it, the estimate and the budget key.
+    """
+    budget = {**DEFAULT_BUDGET, **study.get("budget", {})}
+    mem_limit = budget["memory_gib"] * _GIB
+    time_limit = budget["job_minutes"] * 60.0
+    estimates = [e for name, case in study["cases"].items() for e in case_estimates(name, case)]
+    problems = []
+    for e in estimates:
+        memory, seconds = BASE_MEMORY + e.memory, BASE_SECONDS + e.seconds
+        if not math.isfinite(memory) or memory > mem_limit:
+            problems.append(f"{e.key}: the {e.job} job would need about {_format_bytes(memory)} of memory, "
+                            f"more than budget.memory_gib = {budget['memory_gib']:g} GiB")
+        if not math.isfinite(seconds) or seconds > time_limit:
+            problems.append(f"{e.key}: the {e.job} job would take about {_format_seconds(seconds)}, "
+                            f"more than budget.job_minutes = {budget['job_minutes']:g} min")
+    jobs = n_sweep_points + sum(1 for e in estimates if "(field)" not in e.job)
+    if jobs > budget["jobs"]:
+        problems.append(f"sweep: {jobs} jobs, more than budget.jobs = {budget['jobs']}")
+    if problems:
+        raise ValueError("over budget (the estimates are explained in vsoil/study/budget.py; a larger "
+                         "budget block in the config allows it):\n"
+                         + "\n".join(problems))
+    return estimates
