@@ -1,4 +1,7 @@
-"""Benchmark and closing-note statistics of :mod:`vsoil.timedomain` (issue 4, part 2).
+"""Benchmark and statistics of the time-domain passages (``docs/timedomain.md``).
+
+Covers :mod:`vsoil.rational`, :mod:`vsoil.passage`, :mod:`vsoil.compaction` and
+:func:`vsoil.farfield.wayside_field`.
 
 Prints, for the paper's soft clay (``ref_clay`` with the paper's rheology
 a = B = 1.716e-5, m = 1/2, reading R1):
@@ -25,9 +28,13 @@ from pathlib import Path
 import numpy as np
 from scipy import signal
 
-from vsoil import timedomain as td
+from vsoil.compaction import CompactionLaw
+from vsoil.farfield import wayside_field
 from vsoil.linear import solve
+from vsoil.passage import GRAVITY, ifft_passage, rut_statistics, simulate_passage
+from vsoil.rational import fit_half_space
 from vsoil.study.config import load_study
+from vsoil.study.passage import case_profile, passage_inputs
 from vsoil.study.stages import characterize_case, linear_solution, nonlinear_solution
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -56,12 +63,13 @@ def main():
     args = ap.parse_args()
     case = copy.deepcopy(load_study(ROOT / "config" / "config.yaml")["cases"]["ref_clay"])
     case["rheology"] = dict(RHEOLOGY)
+    parts = passage_inputs(case)  # soil, vehicle, radius [m], speed [m/s]
 
     print("== 1. rational fit of K_hs = 1/alpha_hs, band 0.1-200 Hz")
     fits = {}
     for name, mat in SOILS.items():
         t = time.perf_counter()
-        fit = td.fit_half_space(**mat)
+        fit = fit_half_space(**mat)
         dt = time.perf_counter() - t
         fits[name] = fit
         fp = np.geomspace(1e-3, 2e4, 20000)
@@ -76,7 +84,7 @@ def main():
     print("== 2. IFFT passage vs vsoil.linear PSDs (Welch, octave bands 0.5-50 Hz)")
     L_ifft = 1000.0
     t = time.perf_counter()
-    ff = td.ifft_passage(case, length=L_ifft, dx=args.dx, seed=args.seed)
+    ff = ifft_passage(case_profile(case, length=L_ifft, dx=args.dx, seed=args.seed), **parts)
     t_ifft = time.perf_counter() - t
     soil = characterize_case(case)
     from vsoil.vehicle import vehicle_from_config
@@ -98,23 +106,23 @@ def main():
         print(f"   {k:24s} max |band error| {np.abs(e).max():.3f}  bands {np.round(e, 3)}")
 
     print(f"== 3. linear state space (solve_ivp LSODA) vs IFFT, {args.length:.0f} m")
-    prof = td.roughness_realization(case, length=args.length, dx=args.dx, seed=args.seed)
+    prof = case_profile(case, length=args.length, dx=args.dx, seed=args.seed)
     fit = fits["clay"]
-    ref = td.ifft_passage(case, length=0, dx=0, seed=0, profile=prof, tire_model="zener",
-                          soil_loss_factor=0.0, half_space="rational", fit=fit)
+    ref = ifft_passage(prof, **parts, tire_model="zener", soil_loss_factor=0.0,
+                       half_space="rational", fit=fit)
     t = time.perf_counter()
-    ss = td.simulate_passage(case, length=0, dx=0, seed=0, profile=prof, nonlinear=False, fit=fit)
+    ss = simulate_passage(prof, **parts, nonlinear=False, fit=fit)
     t_lin = time.perf_counter() - t
     print(f"   run {t_lin:.1f} s, nfev {ss.info['nfev']}")
     for k in ("contact_force", "sprung_displacement", "unsprung_displacement",
               "sprung_acceleration", "unsprung_acceleration", "soil_displacement"):
         a, b = getattr(ref, k), getattr(ss, k)
         print(f"   {k:24s} rms diff / rms = {np.sqrt(np.mean((a - b) ** 2)) / np.std(a):.2e}")
-    exact = td.ifft_passage(case, length=0, dx=0, seed=0, profile=prof, tire_model="zener",
-                            soil_loss_factor=0.0, half_space="exact")
+    exact = ifft_passage(prof, **parts, tire_model="zener", soil_loss_factor=0.0,
+                         half_space="exact")
     print("   rational vs exact half-space (IFFT): F rms diff / rms = "
           f"{np.sqrt(np.mean((exact.contact_force - ref.contact_force) ** 2)) / np.std(exact.contact_force):.2e}")
-    hyst = td.ifft_passage(case, length=0, dx=0, seed=0, profile=prof, soil_loss_factor=0.0)
+    hyst = ifft_passage(prof, **parts, soil_loss_factor=0.0)
     print("   hysteretic vs Zener tyre (IFFT, eta=0): F rms "
           f"{np.std(hyst.contact_force):.1f} vs {np.std(exact.contact_force):.1f} N")
 
@@ -122,10 +130,10 @@ def main():
     results = {}
     for rule in ("ratchet", "loading", "symmetric"):
         t = time.perf_counter()
-        nl = td.simulate_passage(case, length=0, dx=0, seed=0, profile=prof, fit=fit, rule=rule)
+        nl = simulate_passage(prof, **parts, rheology=case["rheology"], fit=fit, rule=rule)
         wall = time.perf_counter() - t
         results[rule] = nl
-        st = td.rut_statistics(nl)
+        st = rut_statistics(nl)
         print(f"   {rule:9s} rut mean {st['mean'] * 1e3:.3f} mm, rms {st['rms'] * 1e3:.3f} mm, "
               f"std {st['std'] * 1e3:.3f} mm, max {st['max'] * 1e3:.3f} mm, min {st['min'] * 1e3:.3f} mm; "
               f"final y_c {st['final_sinkage']:.3f} m; F rms {np.std(nl.contact_force):.0f} N "
@@ -146,16 +154,16 @@ def main():
 
     if not args.skip_static:
         print("== 5. static weight included in the dashpot force (4 m path)")
-        p4 = td.roughness_realization(case, length=4.0, dx=args.dx, seed=args.seed)
+        p4 = case_profile(case, length=4.0, dx=args.dx, seed=args.seed)
         for inc in (False, True):
             t = time.perf_counter()
-            r = td.simulate_passage(case, length=0, dx=0, seed=0, profile=p4, fit=fit,
-                                    include_static_load=inc, warmup=1.0)
-            st = td.rut_statistics(r)
+            r = simulate_passage(p4, **parts, rheology=case["rheology"], fit=fit,
+                                 include_static_load=inc, warmup=1.0)
+            st = rut_statistics(r)
             print(f"   static={inc}: rut mean {st['mean'] * 1e3:.2f} mm, max {st['max'] * 1e3:.2f} mm, "
                   f"{time.perf_counter() - t:.1f} s")
-        law = td.CompactionLaw(**RHEOLOGY, radius=0.178)
-        W = (3600 + 400) * td.GRAVITY
+        law = CompactionLaw(**RHEOLOGY, radius=0.178)
+        W = (3600 + 400) * GRAVITY
         Fr = np.std(results["ratchet"].contact_force)
         print(f"   b(W + F_rms)/b(F_rms) = {law.coefficient(W + Fr) / law.coefficient(Fr):.1f}, "
               f"a p_static = {RHEOLOGY['a'] * W / (np.pi * 0.178 ** 2):.2f}")
@@ -167,7 +175,7 @@ def main():
     frames = np.linspace(0.0, nl.time[-1], 200)
     for band in (None, (0.5, 80.0)):
         t = time.perf_counter()
-        v = td.wayside_field(nl, gx, gy, frames, c_p=300.0, c_s=60.0, rho=1275.51, band=band)
+        v = wayside_field(nl, gx, gy, frames, c_p=300.0, c_s=60.0, rho=1275.51, band=band)
         print(f"   band {band}: {time.perf_counter() - t:.2f} s, shape {v.shape}, "
               f"max |v| {np.abs(v).max() * 1e3:.3f} mm/s")
 

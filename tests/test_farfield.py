@@ -272,3 +272,46 @@ def test_doppler_small_for_loam_and_peaks():
 def test_bad_inputs_raise(call):
     with pytest.raises(ValueError):
         call()
+
+
+# --------------------------------------------------------------------------- passage wayside field
+
+
+@pytest.fixture(scope="module")
+def clay_passage(paper_study):
+    """Linear IFFT passage of ref_clay over 20 m (dx = 0.05 m, seed 1)."""
+    from vsoil.passage import ifft_passage
+    from vsoil.roughness import roughness_realization
+    from vsoil.study.stages import characterize_case
+    from vsoil.vehicle import vehicle_from_config
+
+    case = paper_study["cases"]["ref_clay"]
+    profile = roughness_realization(case["roughness"], radius=case["contact_radius"],
+                                    length=20.0, dx=0.05, seed=1)
+    return ifft_passage(profile, soil=characterize_case(case),
+                        vehicle=vehicle_from_config(case["vehicle"]),
+                        radius=case["contact_radius"], speed=case["speed"])
+
+
+def test_wayside_field_matches_direct_sum(clay_passage):
+    passage = clay_passage
+    gx, gy = np.linspace(0.0, 20.0, 6), np.linspace(1.0, 15.0, 4)
+    frames = np.linspace(0.2, 3.4, 5)
+    v = ff.wayside_field(passage, gx, gy, frames, c_p=300.0, c_s=60.0, rho=1275.51)
+    assert v.shape == (5, 4, 6)
+    N = passage.time.size
+    f = np.fft.rfftfreq(N, passage.dt)[1:-1]
+    Fk = (np.fft.rfft(passage.contact_force) * 2 / N)[1:-1]
+    for n, iy, ix in [(0, 0, 0), (2, 3, 5), (4, 1, 3)]:
+        xv = np.interp(frames[n], passage.time, passage.vehicle_x)
+        r = np.hypot(gx[ix] - xv, gy[iy])
+        G = ff.hybrid_point_load(r, f, c_p=300.0, c_s=60.0, rho=1275.51)
+        direct = np.sum(2j * np.pi * f * Fk * G * np.exp(2j * np.pi * f * frames[n])).real
+        assert_allclose(v[n, iy, ix], direct, rtol=5e-3, atol=1e-3 * np.abs(v).max())
+
+
+def test_wayside_field_bad_inputs_raise(clay_passage):
+    with pytest.raises(ValueError):
+        ff.wayside_field(clay_passage, [], [1.0], [0.0], c_p=300.0, c_s=60.0, rho=1275.51)
+    with pytest.raises(ValueError):
+        ff.wayside_field(clay_passage, [0.0], [1.0], [1e3], c_p=300.0, c_s=60.0, rho=1275.51)

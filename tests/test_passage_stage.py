@@ -1,9 +1,12 @@
 """The passage stage end to end: run_passage -> passage dataset -> rerun recording.
 
-Checks the contract between vsoil.timedomain / vsoil.datasets and vsoil.recording.
+Checks the contract between vsoil.study.passage (vsoil.passage, vsoil.farfield) /
+vsoil.io.datasets and vsoil.io.recording, and that the stage hands the physics the
+case's own objects.
 """
 
 import copy
+import dataclasses
 
 import numpy as np
 import pytest
@@ -11,7 +14,10 @@ from numpy.testing import assert_allclose
 
 from vsoil.io.datasets import passage_dataset, read_netcdf, write_netcdf
 from vsoil.io.recording import read_component, summarize, write_recording
-from vsoil.timedomain import run_passage
+from vsoil.roughness import roughness_realization
+from vsoil.study.passage import case_profile, passage_inputs, run_passage
+from vsoil.study.stages import characterize_case
+from vsoil.vehicle import vehicle_from_config
 
 
 @pytest.fixture(scope="module")
@@ -39,3 +45,28 @@ def test_passage_dataset_has_the_recording_contract(stage, tmp_path):
         assert path in paths, paths
     _, rows = read_component(rrd, "/series/contact_force", "Scalars:scalars")
     assert_allclose(np.concatenate(rows), ds["contact_force"].values, rtol=1e-12)
+
+
+def test_passage_inputs_are_the_case_objects(paper_study):
+    case = copy.deepcopy(paper_study["cases"]["ref_clay"])
+    inputs = passage_inputs(case)
+    assert set(inputs) == {"soil", "vehicle", "radius", "speed"}
+    soil = characterize_case(case)
+    for f in dataclasses.fields(soil):
+        np.testing.assert_array_equal(getattr(inputs["soil"], f.name), getattr(soil, f.name))
+    assert inputs["vehicle"] == vehicle_from_config(case["vehicle"])
+    assert (inputs["radius"], inputs["speed"]) == (case["contact_radius"], case["speed"])
+    p = case["passage"]
+    prof = case_profile(case, length=p["length"], dx=p["dx"], seed=p["seed"])
+    direct = roughness_realization(case["roughness"], length=p["length"], dx=p["dx"],
+                                   seed=p["seed"], radius=case["contact_radius"])
+    np.testing.assert_array_equal(prof.height, direct.height)
+
+
+def test_stage_rejects_a_case_without_a_quarter_car(paper_study):
+    case = copy.deepcopy(paper_study["cases"]["ref_clay"])
+    case["vehicle"] = {"model": "rigid_wheel", "unsprung_mass": 400.0}
+    with pytest.raises(ValueError):
+        run_passage(case)
+    with pytest.raises(ValueError):
+        run_passage([case])

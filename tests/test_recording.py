@@ -189,7 +189,7 @@ def test_vehicle_positions(rrd, passage):
     np.testing.assert_array_equal(body[:, 1], 0.0)
     _, contact = recording.read_component(rrd, CONTACT, "Points3D:positions")
     contact = np.stack(contact[-N_T:]).reshape(N_T, 3)
-    # soil displacement is positive down (timedomain convention): drawn at -e * w
+    # soil displacement is positive down (vsoil.passage convention): drawn at -e * w
     np.testing.assert_allclose(contact[:, 2], -EXAGGERATION * passage["soil_displacement"].values,
                                **F32)
 

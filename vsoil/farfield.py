@@ -1,4 +1,4 @@
-"""Ground vibration away from the vehicle: eq (47), Lamb's point load, wayside maps.
+"""Ground vibration away from the vehicle: eq (47), Lamb's point load, wayside maps and fields.
 
 Time convention :math:`e^{+i\\omega t}` throughout, so an outgoing wave is
 :math:`e^{i(\\omega t - kx)}` and a passive receptance has :math:`\\operatorname{Im} \\le 0`
@@ -23,6 +23,10 @@ Contents
 * :func:`wayside_map` (fast, tabulated in distance) and
   :func:`wayside_map_reference` (brute force), :func:`band_spectra`
   (1/3-octave, IEC 61260 nominal centres) and :func:`doppler_check`.
+* :func:`wayside_field` -- the surface particle velocity during a time-domain
+  passage (:class:`vsoil.passage.PassageResult`): the harmonics of the
+  contact-force history radiated from the vehicle's current position through
+  :func:`hybrid_point_load`, on a receiver grid and at given frame times.
 
 References
 ----------
@@ -43,6 +47,7 @@ References
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -51,6 +56,7 @@ from scipy import special
 from scipy.interpolate import CubicSpline
 
 from . import halfspace
+from .checks import positive_scalar
 from .soil import check_wave_speeds, poisson_ratio, rayleigh_speed
 
 __all__ = [
@@ -69,6 +75,7 @@ __all__ = [
     "rayleigh_only_error",
     "rayleigh_only_point_load",
     "third_octave_bands",
+    "wayside_field",
     "wayside_from_contact_force",
     "wayside_map",
     "wayside_map_reference",
@@ -84,6 +91,8 @@ CONTACT_RADIUS = 0.178
 IEC_THIRD_OCTAVE_NOMINAL = (1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 6.3, 8.0)
 
 _EULER_GAMMA = 0.5772156649015329
+
+_pos = positive_scalar
 
 
 # --------------------------------------------------------------------------
@@ -1125,3 +1134,132 @@ def dominant_velocity_frequency(frequency, force_psd, distance, *, c_p, c_s, rho
     damp = np.exp(-eta * 2 * np.pi * f / rayleigh_speed(c_p, c_s) * r / 2.0) if eta else 1.0
     s_v = (2 * np.pi * f) ** 2 * np.abs(g * damp) ** 2 * force_psd
     return frequency[np.argmax(s_v, axis=1)]
+
+
+# --------------------------------------------------------------------------
+# wayside field of a time-domain passage
+# --------------------------------------------------------------------------
+
+
+def _green_table(c_p, c_s, rho, r0_max, step=0.05, switch_wavelengths=None):
+    """Cubic spline of g(r0) = mu r u_z/P (hybrid point load) on [0, r0_max] [-]."""
+    n = int(math.ceil(r0_max / step)) + 4
+    r0 = np.arange(n) * step
+    f_ref = 1.0
+    dist = np.maximum(r0, 1e-6) * c_s / (2.0 * np.pi * f_ref)
+    G = hybrid_point_load(dist, f_ref, c_p=c_p, c_s=c_s, rho=rho,
+                          switch_wavelengths=switch_wavelengths)
+    g = G * rho * c_s**2 * dist
+    return CubicSpline(r0, g)
+
+
+def wayside_field(result, grid_x, grid_y, frame_times, *, c_p, c_s, rho, band=None,
+                  r_min=None, chunk=512, switch_wavelengths=None):
+    r"""Vertical particle velocity on the ground surface during the passage [m/s].
+
+    The contact-force history (dynamic part, over the record duration T, taken as
+    periodic) is written as harmonics :math:`F(t)=\sum_k\mathrm{Re}[F_k e^{i\omega_k t}]`
+    (one-sided rfft). Each radiates from the vehicle's *current* position
+    (quasi-static source position, Doppler shift neglected: V/c_R = 0.1 for the
+    paper's clay at 5.56 m/s):
+
+    .. math::
+       v(x,y,t) = \sum_k \mathrm{Re}\big[i\omega_k F_k\,G(r(t),f_k)\,e^{i\omega_k t}\big],
+       \qquad r(t) = \sqrt{(x - x_{veh}(t))^2 + y^2},
+
+    G = :func:`hybrid_point_load` [m/N] (Lamb's point load, exact near,
+    Rayleigh-only far). G(r, f) = g(2 pi f r/c_S)/(mu r) with g tabulated once on a
+    1-D grid in r0 = k_S r (cubic spline, 0.05 step); then for each frequency
+    chunk the matrix :math:`r\,u` on a uniform r grid (10 points per shortest
+    Rayleigh wavelength) times the frame phasors is one matrix product, and the
+    receivers are interpolated in r (4-point Lagrange on r u, then / r).
+
+    Parameters
+    ----------
+    result : PassageResult
+        A passage (:mod:`vsoil.passage`); needs ``time`` [s], ``vehicle_x`` [m],
+        ``contact_force`` [N] (uniform time grid) and ``radius`` [m].
+    grid_x : 1-D array
+        Receiver coordinates along the path [m] (the vehicle drives along y = 0
+        from x = 0).
+    grid_y : 1-D array
+        Receiver offsets from the path [m].
+    frame_times : 1-D array
+        Times of the frames [s], within the record.
+    c_p : float
+        P-wave speed of the soil [m/s].
+    c_s : float
+        S-wave speed of the soil [m/s].
+    rho : float
+        Soil density [kg/m^3].
+    band : (f_lo, f_hi), optional
+        Frequencies kept [Hz] (default all but DC, up to the Nyquist frequency).
+    r_min : float, optional
+        Smallest source distance [m] (default the contact radius; the point-load
+        field is singular at r = 0).
+    chunk : int
+        Frequencies per matrix product.
+    switch_wavelengths : float, optional
+        Near/far switch distance of :func:`hybrid_point_load` [Rayleigh wavelengths].
+
+    Returns
+    -------
+    ndarray, shape (frame, y, x)
+        Vertical particle velocity [m/s], positive **downward** (the sign of u_z
+        of :func:`point_load_displacement`, compression force positive).
+    """
+    gx = np.asarray(grid_x, float).ravel()
+    gy = np.asarray(grid_y, float).ravel()
+    ft = np.asarray(frame_times, float).ravel()
+    if gx.size == 0 or gy.size == 0 or ft.size == 0:
+        raise ValueError("grid_x, grid_y and frame_times must be non-empty")
+    if not (np.all(np.isfinite(gx)) and np.all(np.isfinite(gy)) and np.all(np.isfinite(ft))):
+        raise ValueError("grid_x, grid_y and frame_times must be finite")
+    c_p, c_s, rho = _pos("c_p", c_p), _pos("c_s", c_s), _pos("rho", rho)
+    t = np.asarray(result.time, float)
+    F = np.asarray(result.contact_force, float)
+    N = t.size
+    dt = t[1] - t[0]
+    if ft.min() < t[0] - 1e-9 or ft.max() > t[-1] + dt:
+        raise ValueError("frame_times must lie within the record")
+    f = np.fft.rfftfreq(N, dt)
+    Fk = np.fft.rfft(F - F.mean()) * (2.0 / N)
+    lo, hi = (f[1], f[-1]) if band is None else (float(band[0]), float(band[1]))
+    keep = (f >= lo) & (f <= hi) & (f > 0)
+    if N % 2 == 0:
+        keep[-1] = False  # Nyquist bin (its 2/N weight would double it)
+    f, Fk = f[keep], Fk[keep]
+    if f.size == 0:
+        raise ValueError("no frequency of the record lies in the band")
+    mu = rho * c_s**2
+    r_min = float(result.radius) if r_min is None else _pos("r_min", r_min)
+    xv = np.interp(ft, t, result.vehicle_x)
+    dxr = gx[None, None, :] - xv[:, None, None]
+    R = np.maximum(np.sqrt(dxr**2 + gy[None, :, None] ** 2), r_min)  # (frame, y, x)
+    r_max = float(R.max())
+    c_r = float(rayleigh_speed(c_p, c_s))
+    dr = min(c_r / f.max() / 10.0, max(r_max - r_min, 1e-3) / 8.0)
+    nr = int(math.ceil((r_max - r_min) / dr)) + 4
+    rg = r_min + (np.arange(nr) - 1) * dr  # one node below r_min for the 4-point stencil
+    rg[0] = max(rg[0], 1e-3 * r_min)
+    spline = _green_table(c_p, c_s, rho, 2.0 * np.pi * f.max() * rg[-1] / c_s,
+                          switch_wavelengths=switch_wavelengths)
+    Q = np.zeros((nr, ft.size))  # r u on the r grid, per frame
+    for i0 in range(0, f.size, int(chunk)):
+        fc = f[i0:i0 + int(chunk)]
+        wc = 2.0 * np.pi * fc
+        g = spline(np.outer(rg, wc / c_s)) / mu  # r G(r, f)  [m^2/N]
+        ph = (1j * wc * Fk[i0:i0 + int(chunk)])[:, None] * np.exp(1j * np.outer(wc, ft))
+        Q += (g @ ph).real
+    # 4-point Lagrange interpolation of r u in r, per frame
+    pos = (R - rg[0]) / dr
+    i = np.clip(np.floor(pos).astype(int) - 1, 0, nr - 4)
+    s = pos - (i + 1)
+    w0 = -s * (s - 1.0) * (s - 2.0) / 6.0
+    w1 = (s + 1.0) * (s - 1.0) * (s - 2.0) / 2.0
+    w2 = -(s + 1.0) * s * (s - 2.0) / 2.0
+    w3 = (s + 1.0) * s * (s - 1.0) / 6.0
+    fr = np.arange(ft.size)[:, None, None]
+    Qt = Q.T  # (frame, nr)
+    out = (w0 * Qt[fr, i] + w1 * Qt[fr, i + 1] + w2 * Qt[fr, i + 2] + w3 * Qt[fr, i + 3])
+    return out / R

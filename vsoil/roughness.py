@@ -1,20 +1,40 @@
-"""Terrain roughness: Wong's power-law PSD, the contact-patch filter and band amplitudes.
+"""Terrain roughness: Wong's power-law PSD, the contact-patch filter, band amplitudes
+and seeded random profiles.
 
 Eqs (22), (23), (34), (35) of Hildebrand et al. (2008).
+
+* :func:`roughness_exponent`, :func:`spatial_psd`, :func:`temporal_psd` -- the
+  spectrum S_xx(Omega) = C_sp Omega^-b (eq 34), the exponent b of eq (35) and the
+  temporal PSD seen by the vehicle (eq 22);
+* :func:`log_bin_widths`, :func:`band_amplitude` -- the band amplitudes of eq (23)
+  on a frequency grid (frequency-domain solves);
+* :func:`roughness_realization` -- a seeded random profile y(x) with that spatial
+  PSD (inverse real FFT of random-phase or Gaussian coefficients), the input of
+  the time-domain passages of :mod:`vsoil.passage` (:class:`RoughnessProfile`).
 
 Units: spatial frequency Omega in cycle/m and S_xx in m^2/(cycle/m), as in Wong's
 terrain table (J. Y. Wong, *Theory of Ground Vehicles*, 3rd ed., 2001, Table 4.x:
 S(Omega) = C_sp Omega^-N; pasture N = 1.6, C_sp = 3.0e-4). With Omega = f/V
-(eq 34) S_YY = S_xx/V is a one-sided PSD per Hz [m^2/Hz] (eq 22).
+(eq 34) S_YY = S_xx/V is a one-sided PSD per Hz [m^2/Hz] (eq 22). Profile heights
+and path coordinates in m.
 
 References
 ----------
 .. [1] J. Y. Wong, Theory of Ground Vehicles, Wiley (p. 381 in the paper's edition).
+.. [2] R. Hildebrand, E. Keskinen, J. A. Romero Navarrete, J. Terramechanics 45
+   (2008) 121-136.
 """
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass
+
 import numpy as np
+
+from .checks import positive_scalar
+
+_pos = positive_scalar
 
 #: Readings of the garbled eq (35) fraction; see ``docs/ERRATA.md`` item 17.
 CONTACT_FILTERS = ("none", "a", "b", "c")
@@ -98,3 +118,184 @@ def band_amplitude(psd, delta_f):
     (:func:`log_bin_widths`) and records them in every dataset.
     """
     return np.sqrt(2.0 * np.asarray(delta_f, float) * np.asarray(psd, float))
+
+
+# ---------------------------------------------------------------------------
+# seeded realization of the spatial PSD, eqs (34)-(35)
+# ---------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class RoughnessProfile:
+    """A seeded roughness realization along the path.
+
+    Attributes
+    ----------
+    x : ndarray
+        Path coordinate x_n = n dx, n = 0..N-1 [m]. The profile is periodic with
+        period ``length`` = N dx.
+    height : ndarray
+        Profile height y(x_n) [m], zero mean (no DC component).
+    wavenumber : ndarray
+        Spatial frequencies Omega_k = k / length, k = 1..N//2 [cycle/m].
+    psd : ndarray
+        One-sided S_xx(Omega_k) used [m^2/(cycle/m)] (eq 34 with b of eq 35).
+    amplitude : ndarray
+        Amplitude of each cosine, sqrt(2 S_xx dOmega) for ``random_phase`` [m].
+    dx : float
+        Sample spacing [m].
+    length : float
+        Path length N dx, the period of the profile [m].
+    seed : int or None
+        Seed of :func:`numpy.random.default_rng` that drew the phases.
+    method : str
+        ``"random_phase"`` or ``"gaussian"``.
+    """
+
+    x: np.ndarray
+    height: np.ndarray
+    wavenumber: np.ndarray
+    psd: np.ndarray
+    amplitude: np.ndarray
+    dx: float
+    length: float
+    seed: object
+    method: str
+
+    @property
+    def expected_variance(self):
+        """sum_k S_xx(Omega_k) dOmega over the realised bins [m^2] (eq 34 discretised)."""
+        return float(np.sum(self.psd[:-1] if self._has_nyquist else self.psd) / self.length)
+
+    @property
+    def _has_nyquist(self):
+        return self.x.size % 2 == 0
+
+
+def _roughness_source(params, radius):
+    """(validated roughness params, radius) from a roughness mapping (eqs 34-35)."""
+    if not isinstance(params, dict):
+        raise ValueError(f"roughness params must be a mapping, got {type(params).__name__}")
+    if "roughness" in params and "c_sp" not in params:
+        raise ValueError("roughness params: got a case; pass its 'roughness' block and its "
+                         "'contact_radius' as radius")
+    try:
+        c_sp = _pos("roughness.c_sp", params["c_sp"])
+        n = float(params["n"])
+    except KeyError as exc:
+        raise ValueError(f"roughness.{exc.args[0]}: missing") from None
+    if not math.isfinite(n):
+        raise ValueError(f"roughness.n must be finite, got {params['n']!r}")
+    contact_filter = params.get("contact_filter", "a")
+    if contact_filter not in CONTACT_FILTERS:
+        raise ValueError(f"roughness.contact_filter must be one of {CONTACT_FILTERS}")
+    if contact_filter != "none":
+        if radius is None:
+            raise ValueError("radius (contact radius [m]) is required by the contact filter of eq (35)")
+        radius = _pos("radius", radius)
+    return dict(c_sp=c_sp, n=n, contact_filter=contact_filter,
+                n_filtered=float(params.get("n_filtered", 5.0))), radius
+
+
+def spatial_exponent(wavenumber, *, n, radius, contact_filter="a", n_filtered=5.0):
+    r"""Exponent b(Omega) of the spatial PSD, eq (35) expressed in Omega [-].
+
+    With :math:`f = V\Omega` and :math:`f_{crit}=V/(2r)`, the ratio
+    :math:`f/f_{crit} = 2r\Omega` does not depend on the speed, so the spatial
+    profile depends on the contact radius only (:math:`\Omega_{crit}=1/(2r)`).
+
+    Parameters
+    ----------
+    wavenumber : array_like
+        Spatial frequency Omega [cycle/m].
+    n : float
+        Exponent below the filter wavenumber 1/(2r) [-] (paper: 1.6).
+    radius : float
+        Contact radius r [m] (unused with ``contact_filter="none"``).
+    contact_filter : {"a", "b", "c", "none"}
+        Reading of eq (35), see :func:`roughness_exponent`.
+    n_filtered : float
+        Exponent n_f of eq (35) above the filter wavenumber [-] (paper: 5).
+
+    Returns
+    -------
+    ndarray
+        b(Omega) [-], the shape of ``wavenumber``.
+    """
+    if contact_filter == "none":
+        return np.full(np.shape(wavenumber), float(n))
+    # f_crit = V/(2r) with V = 1 m/s: f = Omega numerically
+    return roughness_exponent(np.asarray(wavenumber, float), n=n, f_crit=1.0 / (2.0 * radius),
+                              contact_filter=contact_filter, n_filtered=n_filtered)
+
+
+def roughness_realization(params, *, length, dx, seed, radius=None, method="random_phase"):
+    r"""Seeded random roughness profile from the spatial PSD, eqs (34)-(35).
+
+    .. math::
+       S_{xx}(\Omega) = C_{sp}\,\Omega^{-b(\Omega)},\qquad
+       y(x_n) = \sum_{k=1}^{N/2-1} A_k\cos(2\pi\Omega_k x_n + \varphi_k),\quad
+       A_k = \sqrt{2 S_{xx}(\Omega_k)\,\Delta\Omega},\ \Delta\Omega = 1/L,
+
+    :math:`\Omega` in cycle/m, :math:`S_{xx}` one-sided in m^2/(cycle/m). Built as one
+    inverse real FFT. ``random_phase``: :math:`\varphi_k` uniform on
+    :math:`[0,2\pi)`, so the variance is exactly :math:`\sum_k S_{xx}\Delta\Omega`;
+    ``gaussian``: complex Gaussian coefficients (a Gaussian process; the
+    amplitudes are Rayleigh distributed, the variance is random). The DC and
+    Nyquist bins are zero.
+
+    Parameters
+    ----------
+    params : mapping
+        Roughness parameters (the ``roughness`` block of a config case):
+        ``c_sp`` [m^2/(cycle/m)], ``n`` [-], optional ``contact_filter``
+        (default "a") and ``n_filtered`` [-] (default 5).
+    length : float
+        Path length L [m]; N = round(L/dx) samples (L is adjusted to N dx).
+    dx : float
+        Sample spacing [m].
+    seed : int
+        Seed of :func:`numpy.random.default_rng`; the same seed gives identical numbers.
+    radius : float, optional
+        Contact radius r [m]; required unless ``contact_filter`` is "none".
+    method : {"random_phase", "gaussian"}
+        Random phases of fixed amplitude, or complex Gaussian coefficients.
+
+    Returns
+    -------
+    RoughnessProfile
+
+    Raises
+    ------
+    ValueError
+        Non-positive length or dx, fewer than 8 samples, unknown method,
+        missing roughness keys or radius.
+    """
+    params, radius = _roughness_source(params, radius)
+    length = _pos("length", length)
+    dx = _pos("dx", dx)
+    if method not in ("random_phase", "gaussian"):
+        raise ValueError(f"method must be 'random_phase' or 'gaussian', got {method!r}")
+    N = int(round(length / dx))
+    if N < 8:
+        raise ValueError(f"length/dx = {length / dx:.3g}: need at least 8 samples")
+    L = N * dx
+    k = np.arange(1, N // 2 + 1)
+    Om = k / L
+    b = spatial_exponent(Om, n=params["n"], radius=radius, contact_filter=params["contact_filter"],
+                         n_filtered=params["n_filtered"])
+    S = spatial_psd(Om, c_sp=params["c_sp"], exponent=b)
+    A = np.sqrt(2.0 * S / L)
+    rng = np.random.default_rng(seed)
+    if method == "random_phase":
+        phase = rng.uniform(0.0, 2.0 * np.pi, size=k.size)
+        coef = 0.5 * A * np.exp(1j * phase)
+    else:
+        g = rng.standard_normal((2, k.size))
+        coef = 0.5 * A * (g[0] + 1j * g[1]) / np.sqrt(2.0)
+    if N % 2 == 0:
+        coef[-1] = 0.0  # Nyquist bin: a real cosine of random amplitude; dropped
+    X = np.concatenate([[0.0], coef]) * N
+    y = np.fft.irfft(X, n=N)
+    return RoughnessProfile(x=np.arange(N) * dx, height=y, wavenumber=Om, psd=S, amplitude=A,
+                            dx=dx, length=L, seed=seed, method=method)

@@ -351,7 +351,7 @@ def wayside_dataset(result, case):
 
 
 # ---------------------------------------------------------------------------
-# time-domain passage (issue 4 part 2, vsoil.timedomain)
+# time-domain passage (vsoil.passage)
 # ---------------------------------------------------------------------------
 
 # name -> (units, long_name); dims ("time",) unless listed in PASSAGE_PATH_VARIABLES
@@ -371,14 +371,14 @@ PASSAGE_PATH_VARIABLES = ("rut_depth",)
 
 
 def passage_dataset(result, case, *, seed=None, field=None, ride=None):
-    """Pack a :class:`vsoil.timedomain.PassageResult` into an ``xarray.Dataset``.
+    """Pack a :class:`vsoil.passage.PassageResult` into an ``xarray.Dataset``.
 
     Coordinates ``time`` [s] and ``path_x`` [m] (path grid of the rut); every variable of
     :data:`PASSAGE_VARIABLES` on ``time`` except ``rut_depth`` on ``path_x``; scalar rut
     statistics ``rut_mean``, ``rut_rms``, ``rut_max`` [m]; the model options
     (route, rule, rheology, seed, solver statistics) as attributes. ``field`` =
     ``(frame_time, grid_x, grid_y, velocity)`` adds the wayside ``ground_velocity``
-    over (frame_time, grid_y, grid_x) [m/s] (:func:`vsoil.timedomain.wayside_field`);
+    over (frame_time, grid_y, grid_x) [m/s] (:func:`vsoil.farfield.wayside_field`);
     ``ride`` (:class:`vsoil.assessment.RideAssessment`) adds the ISO 2631-1 scalars.
     """
     import json

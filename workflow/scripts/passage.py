@@ -5,7 +5,7 @@ import logging
 import time
 
 from vsoil.io.datasets import passage_dataset, write_netcdf
-from vsoil.timedomain import run_passage
+from vsoil.study.passage import run_passage
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
 case = json.loads(snakemake.params.case)

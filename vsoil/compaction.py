@@ -1,0 +1,395 @@
+r"""Lumped Keedwell compaction law of the tyre contact (eq 36 over the eq 40/43 stress field).
+
+The compaction strain rate of eq (36), :math:`\dot\varepsilon_c = B|\dot\sigma|^m\sinh(a\sigma)`,
+integrated over the stress field under the contact, :math:`\sigma = F\,g(R,\theta)`
+(uniform :math:`F/(\pi r^2)` in the hemisphere :math:`R \le r`, eq 43; Boussinesq's
+:math:`3F\cos\theta/(2\pi R^2)` outside, eq 40), by power equivalence gives one
+dashpot in series with the soil, :math:`\dot y_c = b(F)\,|\dot F|^m`
+(:class:`CompactionLaw`), the compaction of the time-domain passage of
+:mod:`vsoil.passage`.
+
+* :func:`stress_moment`, :func:`compaction_function` -- the volume moments
+  :math:`\hat I_n` of the normalised field (closed form) and the lumped law
+  :math:`\hat H(x)` as their sinh series;
+* :class:`CompactionLaw` -- the tabulated law b(F), with the loading / unloading
+  rules of :data:`COMPACTION_RULES`;
+* :func:`harmonic_equivalent_damping`, :func:`phasor_equivalent_damping` -- its
+  equivalent linear dashpot under a harmonic force, and the C_eq of eqs (41)-(45)
+  written independently of :mod:`vsoil.nonlinear` (the small-amplitude check);
+* :func:`closure_rate` -- the root of the implicit relation between force rate
+  and compaction rate used by the passage ODE (branch rule).
+
+Units SI. Rheology in the stress / strain-rate reading R1 of :mod:`vsoil.nonlinear`:
+:math:`a` [1/Pa], :math:`B` [s^-1 (Pa/s)^-m], :math:`m` [-]; forces in N, rates in
+N/s, the compaction y_c in m (positive down). See ``docs/timedomain.md`` (lumped
+law, loading / unloading rule) for the derivation and checks.
+
+References
+----------
+.. [1] R. Hildebrand, E. Keskinen, J. A. Romero Navarrete, J. Terramechanics 45
+   (2008) 121-136.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy import special
+from scipy.interpolate import CubicSpline
+
+from .checks import positive_scalar
+
+__all__ = [
+    "COMPACTION_RULES",
+    "CompactionLaw",
+    "closure_rate",
+    "compaction_function",
+    "harmonic_equivalent_damping",
+    "phasor_equivalent_damping",
+    "stress_moment",
+]
+
+#: Loading / unloading rules of the compaction dashpot (see :func:`closure_rate`).
+COMPACTION_RULES = ("ratchet", "symmetric", "loading")
+
+_pos = positive_scalar
+
+
+def _check_rheology(rheology):
+    """(a [1/Pa], B [s^-1 (Pa/s)^-m], m [-]) of a rheology mapping; ValueError naming the key."""
+    if rheology is None:
+        raise ValueError("rheology: missing (mapping with a [1/Pa], B [s^-1 (Pa/s)^-m], m [-])")
+    try:
+        a, B, m = (rheology[k] for k in ("a", "B", "m"))
+    except (KeyError, TypeError):
+        raise ValueError(f"rheology must be a mapping with keys a, B, m; got {rheology!r}") from None
+    a = _pos("rheology.a", a)
+    B = _pos("rheology.B", B)
+    m = float(m)
+    if not math.isfinite(m) or not 0.0 <= m < 1.0:
+        raise ValueError(f"rheology.m must lie in [0, 1) for the time-domain law, got {rheology['m']!r}")
+    return a, B, m
+
+
+def stress_moment(n):
+    r"""Volume moment of the normalised eq (40)/(43) stress field [-].
+
+    With :math:`\sigma = p\,\hat g`, :math:`p = F/(\pi r^2)`, lengths in units of r:
+    :math:`\hat g = 1` in the hemisphere :math:`\hat R\le1` (eq 43) and
+    :math:`\hat g = \tfrac32\cos\theta/\hat R^2` outside (eq 40,
+    :math:`\sigma = 3F\cos\theta/(2\pi R^2)`), so
+
+    .. math::
+       \hat I_n = \int \hat g^{\,n}\,d\hat V = \frac{2\pi}{3}
+       + 2\pi\Big(\frac32\Big)^{n}\frac{1}{(n+1)(2n-3)},\qquad n > 3/2.
+
+    Parameters
+    ----------
+    n : array_like
+        Power of the normalised stress [-], n > 3/2.
+
+    Returns
+    -------
+    ndarray
+        :math:`\hat I_n` [-] (volume in units of r^3).
+    """
+    n = np.asarray(n, float)
+    if np.any(n <= 1.5):
+        raise ValueError("stress_moment needs n > 3/2 (the outer integral diverges otherwise)")
+    return 2.0 * np.pi / 3.0 + 2.0 * np.pi * 1.5**n / ((n + 1.0) * (2.0 * n - 3.0))
+
+
+def compaction_function(x, m, *, terms=None):
+    r"""Dimensionless lumped law :math:`\hat H(x) = \int \hat g^{1+m}\sinh(x\hat g)\,d\hat V` [-].
+
+    Summed as the sinh series, term by term exact (:func:`stress_moment`):
+
+    .. math::
+       \hat H(x) = \sum_{k\ge0}\frac{x^{2k+1}}{(2k+1)!}\,\hat I_{2+m+2k},\qquad x = a\,p = \frac{aF}{\pi r^2}.
+
+    Odd in x; :math:`\hat H \approx \hat I_{2+m}\,x` for small x.
+
+    Parameters
+    ----------
+    x : array_like
+        a F/(pi r^2) [-], |x| <= 400.
+    m : float
+        Rheological exponent [-].
+    terms : int, optional
+        Series length (default: enough for |x|, about 3 |x| + 30).
+
+    Returns
+    -------
+    ndarray
+        :math:`\hat H(x)` [-], the shape of ``x``.
+    """
+    x = np.asarray(x, float)
+    ax = np.abs(x)
+    if np.any(ax > 400.0):
+        raise ValueError("compaction_function: |a p| > 400 overflows the sinh series")
+    K = int(terms) if terms is not None else int(3.0 * (ax.max() if ax.size else 0.0) + 30)
+    total = np.zeros_like(ax)
+    term = ax.copy()  # x^(2k+1)/(2k+1)!
+    for k in range(K):
+        total += term * stress_moment(2.0 + m + 2.0 * k)
+        term = term * ax * ax / ((2 * k + 2) * (2 * k + 3))
+    return np.sign(x) * total
+
+
+class CompactionLaw:
+    r"""Lumped Keedwell compaction dashpot of the tyre contact (eq 36 + eqs 40, 43).
+
+    Power equivalence: the dashpot rate :math:`\dot y_c` at the contact force F
+    dissipates what eq (36) dissipates in the stress field
+    :math:`\sigma = F g(R,\theta)` (:math:`\dot\sigma = \dot F g`):
+
+    .. math::
+       F\dot y_c = \int\sigma\,\dot\varepsilon_c\,dV
+       \ \Rightarrow\ \dot y_c = B\,|\dot F|^m \int g^{1+m}\sinh(aFg)\,dV
+       = B\,|\dot F|^m\,\pi^{-1-m}r^{1-2m}\,\hat H\!\left(\frac{aF}{\pi r^2}\right),
+
+    with :math:`\hat H` of :func:`compaction_function`, tabulated here as a cubic
+    spline of :math:`\ln(\hat H(x)/x)` on a uniform x grid (``x_max``, ``nodes``).
+    For small aF, :math:`\dot y_c \approx aB\,G(m,r)\,F|\dot F|^m` with
+    :math:`G = \hat I_{2+m}/(\pi^{2+m}r^{1+2m}) = \int g^{2+m}dV`, the geometry factor of
+    eqs (41)-(44).
+
+    Parameters
+    ----------
+    a : float
+        Stress coefficient of eq (36) [1/Pa].
+    B : float
+        Rate coefficient of eq (36) [s^-1 (Pa/s)^-m].
+    m : float
+        Rate exponent of eq (36) [-], 0 <= m < 1.
+    radius : float
+        Contact radius r [m].
+    x_max : float
+        Largest tabulated a p [-] (beyond it the series is summed directly).
+    nodes : int
+        Table size.
+    """
+
+    def __init__(self, *, a, B, m, radius, x_max=40.0, nodes=801):
+        self.a, self.B, self.m = _check_rheology({"a": a, "B": B, "m": m})
+        self.radius = _pos("radius", radius)
+        self.area = math.pi * self.radius**2
+        self.prefactor = self.B * math.pi ** (-1.0 - self.m) * self.radius ** (1.0 - 2.0 * self.m)
+        self.x_max = _pos("x_max", x_max)
+        x = np.linspace(0.0, self.x_max, int(nodes))
+        ratio = np.empty_like(x)
+        ratio[0] = stress_moment(2.0 + self.m)
+        ratio[1:] = compaction_function(x[1:], self.m) / x[1:]
+        spl = CubicSpline(x, np.log(ratio), bc_type=((1, 0.0), "not-a-knot"))
+        self._h = x[1] - x[0]
+        self._c = np.ascontiguousarray(spl.c.T)  # (nodes-1, 4), highest power first
+        self._x0 = x
+        self.I2m = float(ratio[0])
+
+    @property
+    def geometry_factor(self):
+        """G(m, r) = int g^(2+m) dV [m^(-1-2m)] (eqs 41-44)."""
+        return self.I2m / (math.pi ** (2.0 + self.m) * self.radius ** (1.0 + 2.0 * self.m))
+
+    def H_hat(self, x):
+        """Tabulated :math:`\\hat H(x)` [-] (vectorised; series beyond x_max)."""
+        x = np.asarray(x, float)
+        ax = np.abs(x)
+        out = np.empty_like(ax)
+        inside = ax <= self.x_max
+        idx = np.minimum((ax[inside] / self._h).astype(int), self._c.shape[0] - 1)
+        t = ax[inside] - self._x0[idx]
+        c = self._c[idx]
+        out[inside] = ax[inside] * np.exp(((c[:, 0] * t + c[:, 1]) * t + c[:, 2]) * t + c[:, 3])
+        if np.any(~inside):
+            out[~inside] = compaction_function(ax[~inside], self.m)
+        return np.sign(x) * out
+
+    def _H_scalar(self, x):
+        ax = abs(x)
+        if ax > self.x_max:
+            return math.copysign(float(compaction_function(min(ax, 400.0), self.m)), x)
+        i = min(int(ax / self._h), self._c.shape[0] - 1)
+        t = ax - self._x0[i]
+        c = self._c[i]
+        return math.copysign(ax * math.exp(((c[0] * t + c[1]) * t + c[2]) * t + c[3]), x)
+
+    def coefficient(self, force):
+        r"""b(F) = B pi^(-1-m) r^(1-2m) H^(aF/(pi r^2)) so that dy_c/dt = b(F) |dF/dt|^m [m s^-1 (N/s)^-m]."""
+        return self.prefactor * self.H_hat(self.a * np.asarray(force, float) / self.area)
+
+    def coefficient_scalar(self, force):
+        """Scalar, allocation-free :meth:`coefficient` (used in the ODE right-hand side)."""
+        return self.prefactor * self._H_scalar(self.a * force / self.area)
+
+    def rate(self, force, force_rate, rule="symmetric"):
+        r"""Compaction rate :math:`\dot y_c` [m/s] for given F [N] and dF/dt [N/s].
+
+        ``symmetric``: :math:`B|\dot F|^m\int g^{1+m}\sinh(aFg)dV` (odd in F);
+        ``ratchet``: the same, set to 0 where F <= 0; ``loading``: also 0 where dF/dt <= 0.
+
+        Parameters
+        ----------
+        force : array_like
+            Contact force F (compression positive) [N].
+        force_rate : array_like
+            dF/dt [N/s].
+        rule : {"symmetric", "ratchet", "loading"}
+            Loading / unloading rule (:data:`COMPACTION_RULES`).
+
+        Returns
+        -------
+        ndarray
+            :math:`\dot y_c` [m/s] (positive down).
+        """
+        if rule not in COMPACTION_RULES:
+            raise ValueError(f"rule must be one of {COMPACTION_RULES}, got {rule!r}")
+        F = np.asarray(force, float)
+        Fd = np.asarray(force_rate, float)
+        out = self.coefficient(F) * np.abs(Fd) ** self.m
+        if rule in ("ratchet", "loading"):
+            out = np.where(F > 0, out, 0.0)
+        if rule == "loading":
+            out = np.where(Fd > 0, out, 0.0)
+        return out
+
+
+def harmonic_equivalent_damping(law, amplitude, omega, *, rule="symmetric", points=65536):
+    r"""Equivalent linear dashpot of the lumped law under F = F0 cos(omega t) [N s/m].
+
+    :math:`C = F_0^2/(2\bar W)`, :math:`\bar W = \langle F\dot y_c\rangle` over one
+    period with :math:`\dot F = -\omega F_0\sin\omega t` (midpoint rule, ``points``
+    per period; relative error O(points^-(1+m)) from the kink of :math:`|\sin|^m`,
+    about 3e-8 with the default). At small
+    :math:`aF_0` and ``symmetric``:
+
+    .. math::
+       \bar W \to aB\,G\,\omega^m F_0^{2+m}\,\langle\cos^2\theta\,|\sin\theta|^m\rangle,
+       \quad \langle\cos^2|\sin|^m\rangle = \frac{\Gamma(\frac{m+1}{2})}{2\sqrt\pi\,\Gamma(2+\frac m2)},
+
+    i.e. the eq (41)-(45) C_eq with eq (39)'s phasor factor :math:`\tfrac12\cos(m\pi/2)`
+    replaced by the exact time average (equal at m = 0; 0.863 of it at m = 1/2).
+    ``ratchet`` dissipates exactly half of ``symmetric``.
+
+    Parameters
+    ----------
+    law : CompactionLaw
+        The lumped law.
+    amplitude : array_like
+        Force amplitude F0 [N].
+    omega : array_like
+        Angular frequency [rad/s] (broadcast against ``amplitude``).
+    rule : {"symmetric", "ratchet", "loading"}
+        Loading / unloading rule of :meth:`CompactionLaw.rate`.
+    points : int
+        Midpoint-rule samples per period.
+
+    Returns
+    -------
+    ndarray
+        C [N s/m], the broadcast shape of ``amplitude`` and ``omega``.
+    """
+    F0, om = np.broadcast_arrays(np.asarray(amplitude, float), np.asarray(omega, float))
+    shape = F0.shape
+    F0, om = F0.ravel(), om.ravel()
+    th = (np.arange(int(points)) + 0.5) * 2.0 * np.pi / int(points)
+    F = F0[:, None] * np.cos(th)[None, :]
+    Fd = -(om * F0)[:, None] * np.sin(th)[None, :]
+    W = np.mean(F * law.rate(F, Fd, rule), axis=1)
+    return (F0**2 / (2.0 * W)).reshape(shape)
+
+
+def phasor_equivalent_damping(amplitude, omega, *, a, B, m, radius, time_average="phasor"):
+    r"""C_eq of eqs (41)-(45), written independently of :mod:`vsoil.nonlinear` [N s/m].
+
+    .. math::
+       C_{eq} = \frac{1}{2c(m)\,aB\,G(m,r)\,\omega^m|F|^m},\qquad
+       c = \tfrac12\cos\frac{m\pi}{2}\ (\text{phasor, eq 39})\quad\text{or}\quad
+       c = \frac{\Gamma(\frac{m+1}{2})}{2\sqrt\pi\Gamma(2+\frac m2)}\ (\text{``literal''}),
+
+    :math:`G = \hat I_{2+m}/(\pi^{2+m}r^{1+2m})` (:func:`stress_moment`; the exact
+    angular factor 1/(3+m) of eq 42).
+
+    Parameters
+    ----------
+    amplitude : array_like
+        Contact-force amplitude |F| [N].
+    omega : array_like
+        Angular frequency [rad/s].
+    a : float
+        Stress coefficient of eq (36) [1/Pa].
+    B : float
+        Rate coefficient of eq (36) [s^-1 (Pa/s)^-m].
+    m : float
+        Rate exponent of eq (36) [-], 0 <= m < 1.
+    radius : float
+        Contact radius r [m].
+    time_average : {"phasor", "literal"}
+        Eq (39)'s phasor factor, or the exact time average of :math:`|\dot\sigma|^m`.
+
+    Returns
+    -------
+    ndarray
+        C_eq [N s/m].
+    """
+    a, B, m = _check_rheology({"a": a, "B": B, "m": m})
+    r = _pos("radius", radius)
+    G = float(stress_moment(2.0 + m)) / (math.pi ** (2.0 + m) * r ** (1.0 + 2.0 * m))
+    if time_average == "phasor":
+        c = 0.5 * math.cos(m * math.pi / 2.0)
+    elif time_average == "literal":
+        c = special.gamma((m + 1.0) / 2.0) / (2.0 * math.sqrt(math.pi) * special.gamma(2.0 + m / 2.0))
+    else:
+        raise ValueError("time_average must be 'phasor' or 'literal'")
+    F = np.abs(np.asarray(amplitude, float))
+    return 1.0 / (2.0 * c * a * B * G * np.asarray(omega, float) ** m * F**m)
+
+
+def closure_rate(v, c, m):
+    r"""Root z of :math:`z + c|z|^m = v` on the branch with the sign of v [same unit as v].
+
+    In the passage ODE, :math:`z = \dot F/k_{T\infty}` is the tyre-closure rate left
+    after compaction, :math:`v` the closure rate without it, :math:`c = b(F)k_{T\infty}^m`
+    and :math:`\dot y_c = v - z`. For c >= 0 and v >= 0 the left side is increasing on
+    [0, v]: one root there (loading, continuous with the elastic solution
+    z = v at c = 0). For v < 0 there is exactly one root with z < 0,
+    :math:`|z| > c^{1/(1-m)}` (other roots with z > 0 exist when the law is
+    non-unique; they are not taken). For c < 0 (tension, ``symmetric`` law) by
+    symmetry z(v, c) = -z(-v, -c). v = 0 gives z = 0. m = 1/2 in closed form,
+    m = 0 explicit, else Brent's method.
+
+    Parameters
+    ----------
+    v : float
+        Closure rate without compaction [m/s in the passage ODE].
+    c : float
+        Coefficient of :math:`|z|^m` [(unit of v)^(1-m)].
+    m : float
+        Rate exponent [-], 0 <= m < 1.
+
+    Returns
+    -------
+    float
+        z [unit of v].
+    """
+    if c == 0.0 or v == 0.0 and c > 0.0:
+        return v
+    if c < 0.0:
+        return -closure_rate(-v, -c, m)
+    if m == 0.0:
+        return v - c
+    V = abs(v)
+    if m == 0.5:
+        if v > 0.0:
+            q = 2.0 * V / (c + math.sqrt(c * c + 4.0 * V))
+            return q * q
+        q = 0.5 * (c + math.sqrt(c * c + 4.0 * V))
+        return -q * q
+    from scipy.optimize import brentq
+
+    if v > 0.0:
+        return brentq(lambda z: z + c * z**m - V, 0.0, V, xtol=1e-300, rtol=1e-14)
+    lo = c ** (1.0 / (1.0 - m))
+    return -brentq(lambda z: z - c * z**m - V, lo, lo + V / (1.0 - m) + 1e-300,
+                   xtol=1e-300, rtol=1e-14)

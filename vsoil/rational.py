@@ -1,0 +1,346 @@
+r"""Rational (vector-fitted) model of the half-space dynamic stiffness, for time-domain use.
+
+The loss-less Miller-Pursey disk stiffness :math:`K_{hs}=1/\alpha_{hs}` (eqs 10-13,
+:func:`vsoil.halfspace.receptance`) has no finite state-space form. It is
+replaced by a stable, passive rational function
+
+.. math:: K(s) = d + e\,s + \sum_i \frac{r_i}{s-p_i},\qquad
+   K(0) = K_{hs}(0)\ \text{(imposed exactly)},
+
+fitted by vector fitting [2]_ over a frequency band (:data:`FIT_BAND`, 0.1-200 Hz
+by default) to a relative error <= 1e-3, and realised as the ODE
+:math:`F = d\,w + e\,\dot w + c\,q`, :math:`\dot q = A q + b\,w`
+(:meth:`RationalStiffness.state_space`), the soil of the state-space passage of
+:mod:`vsoil.passage`.
+
+* :func:`vector_fit` -- the Gustavsen-Semlyen pole relocation for a scalar
+  function, with an optional exact static value;
+* :func:`fit_half_space` -- the fit of :math:`K_{hs}` with growing order until
+  it is accurate, stable (Re p < 0) and passive (Im K >= 0 for
+  :math:`e^{+i\omega t}`), returned as a :class:`RationalStiffness`.
+
+Units: frequencies in Hz, s = i omega in rad/s, stiffness in N/m, wave speeds in
+m/s, density in kg/m^3, the contact radius in m. See ``docs/timedomain.md``
+(rational half-space model) for the fits of the paper's soils.
+
+References
+----------
+.. [1] R. Hildebrand, E. Keskinen, J. A. Romero Navarrete, J. Terramechanics 45
+   (2008) 121-136.
+.. [2] B. Gustavsen, A. Semlyen, "Rational approximation of frequency domain
+   responses by vector fitting", IEEE Trans. Power Delivery 14 (1999) 1052-1061.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import halfspace
+from .checks import positive_scalar
+
+__all__ = ["FIT_BAND", "RationalStiffness", "fit_half_space", "vector_fit"]
+
+#: Default band of the rational half-space fit [Hz].
+FIT_BAND = (0.1, 200.0)
+
+_pos = positive_scalar
+
+
+def _basis(s, poles):
+    """Real-coefficient partial-fraction columns: 1/(s-p) for a real pole; for a
+    pair (p, p*) the two columns 1/(s-p) + 1/(s-p*) and i/(s-p) - i/(s-p*)."""
+    cols = []
+    for p in poles:
+        if p.imag == 0.0:
+            cols.append(1.0 / (s - p.real))
+        else:
+            u, v = 1.0 / (s - p), 1.0 / (s - np.conj(p))
+            cols.append(u + v)
+            cols.append(1j * (u - v))
+    return np.array(cols).T
+
+
+def _real_block(poles):
+    """Real state matrix A and input vector b whose C(sI-A)^-1 b is the _basis
+    combination with coefficients C (Gustavsen & Semlyen 1999, App.)."""
+    n = sum(1 if p.imag == 0.0 else 2 for p in poles)
+    A = np.zeros((n, n))
+    b = np.zeros(n)
+    i = 0
+    for p in poles:
+        if p.imag == 0.0:
+            A[i, i] = p.real
+            b[i] = 1.0
+            i += 1
+        else:
+            A[i:i + 2, i:i + 2] = [[p.real, p.imag], [-p.imag, p.real]]
+            b[i] = 2.0
+            i += 2
+    return A, b
+
+
+def _tidy_poles(z):
+    """Flip unstable poles to the left half plane and keep one of each conjugate pair."""
+    z = np.where(z.real > 0.0, -z.real + 1j * z.imag, z)
+    out = []
+    for zz in z:
+        if abs(zz.imag) <= 1e-10 * abs(zz):
+            out.append(complex(zz.real, 0.0))
+        elif zz.imag > 0:
+            out.append(complex(zz))
+    return np.array(sorted(out, key=abs))
+
+
+def _lstsq_real(M, rhs):
+    Mr = np.vstack([M.real, M.imag])
+    rr = np.concatenate([rhs.real, rhs.imag])
+    sc = np.linalg.norm(Mr, axis=0)
+    sc[sc == 0] = 1.0
+    return np.linalg.lstsq(Mr / sc, rr, rcond=None)[0] / sc
+
+
+def vector_fit(s, data, *, n_pairs, weight=None, iterations=15, static=None):
+    r"""Vector fitting of :math:`f(s)=d+e\,s+\sum_i r_i/(s-p_i)` (Gustavsen & Semlyen 1999).
+
+    Pole relocation: with the starting poles :math:`a_i`, solve the linear
+    least-squares problem :math:`(\sigma f)(s_k) \approx \sum c_i/(s_k-a_i)+d+e s_k`,
+    :math:`\sigma(s)=1+\sum \tilde c_i/(s-a_i)`; the zeros of :math:`\sigma` (the
+    eigenvalues of :math:`A-b\tilde c^T`) are the new poles. Unstable poles are
+    flipped, :math:`p\to-\bar p`. Finally the residues, d and e are fitted with the
+    poles fixed; with ``static`` given, :math:`f(0)=d-\sum_i r_i/p_i` is imposed
+    exactly (d eliminated).
+
+    Parameters
+    ----------
+    s : complex ndarray
+        Sample points :math:`i\omega_k` (any consistent scaling) [rad/s].
+    data : complex ndarray
+        :math:`f(s_k)` [unit of f].
+    n_pairs : int
+        Number of complex-conjugate pole pairs (order 2 n_pairs).
+    weight : ndarray, optional
+        Row weights (e.g. 1/|f| for a relative fit) [1/unit of f]; default 1.
+    iterations : int
+        Pole-relocation passes.
+    static : float, optional
+        Exact value of f(0) to impose [unit of f].
+
+    Returns
+    -------
+    poles : complex ndarray
+        One pole per conjugate pair (Im > 0) or a real pole [unit of s].
+    coef : ndarray
+        Real basis coefficients, 2 per pair and 1 per real pole [unit of f x unit of s].
+    d : float
+        Constant term [unit of f].
+    e : float
+        Coefficient of s [unit of f / unit of s].
+    """
+    s = np.asarray(s, complex)
+    data = np.asarray(data, complex)
+    w = np.ones(s.shape) if weight is None else np.asarray(weight, float)
+    lo, hi = np.abs(s).min(), np.abs(s).max()
+    im = np.geomspace(lo, hi, int(n_pairs))
+    poles = -im / 100.0 + 1j * im
+    for _ in range(int(iterations)):
+        Phi = _basis(s, poles)
+        n = Phi.shape[1]
+        M = np.hstack([Phi, np.ones((s.size, 1)), s[:, None], -data[:, None] * Phi]) * w[:, None]
+        x = _lstsq_real(M, data * w)
+        A, b = _real_block(poles)
+        poles = _tidy_poles(np.linalg.eigvals(A - np.outer(b, x[n + 2:])))
+    Phi = _basis(s, poles)
+    if static is None:
+        M = np.hstack([Phi, np.ones((s.size, 1)), s[:, None]]) * w[:, None]
+        x = _lstsq_real(M, data * w)
+        coef, d, e = x[:-2], float(x[-2]), float(x[-1])
+    else:
+        phi0 = _basis(np.zeros(1, complex), poles).real[0]
+        M = np.hstack([Phi - phi0[None, :], s[:, None]]) * w[:, None]
+        x = _lstsq_real(M, (data - static) * w)
+        coef, e = x[:-1], float(x[-1])
+        d = float(static - phi0 @ coef)
+    return poles, coef, d, e
+
+
+@dataclass(frozen=True)
+class RationalStiffness:
+    r"""Rational dynamic stiffness :math:`K(s) = d + e\,s + \sum_i r_i/(s-p_i)` [N/m].
+
+    ``poles`` [rad/s] holds one pole per conjugate pair (Im > 0) or a real pole;
+    ``coef`` the real basis coefficients of :func:`vector_fit` [N/m rad/s];
+    ``d`` [N/m] and ``e`` [N s/m] (e > 0: the high-frequency dashpot). Fit
+    diagnostics: ``band`` [Hz], ``max_rel_error`` and ``rms_rel_error`` on the fit
+    grid, ``check_rel_error`` on an independent 4x denser grid, ``passivity_margin``
+    = min Im K / |K| on the dense passivity grid (>= 0: passive), ``passivity_band``
+    [Hz], ``static_stiffness`` (exact Miller-Pursey value) [N/m].
+    """
+
+    poles: np.ndarray
+    coef: np.ndarray
+    d: float
+    e: float
+    band: tuple
+    max_rel_error: float
+    rms_rel_error: float
+    check_rel_error: float
+    passivity_margin: float
+    passivity_band: tuple
+    static_stiffness: float
+    soil: dict = field(default_factory=dict)
+
+    @property
+    def order(self):
+        """Number of poles (states of the rational part) [-]."""
+        return int(sum(1 if p.imag == 0 else 2 for p in self.poles))
+
+    @property
+    def all_poles(self):
+        """All poles, conjugates included [rad/s]."""
+        out = []
+        for p in self.poles:
+            out.extend([p] if p.imag == 0 else [p, np.conj(p)])
+        return np.array(out)
+
+    def residues(self):
+        """Complex residue of each entry of ``poles`` [N/m rad/s]."""
+        out, i = [], 0
+        for p in self.poles:
+            if p.imag == 0:
+                out.append(complex(self.coef[i]))
+                i += 1
+            else:
+                out.append(complex(self.coef[i], self.coef[i + 1]))
+                i += 2
+        return np.array(out)
+
+    def __call__(self, frequency):
+        """K(i 2 pi f) from the pole-residue formula [N/m]."""
+        s = 2j * np.pi * np.asarray(frequency, float)
+        out = self.d + self.e * s
+        for p, r in zip(self.poles, self.residues()):
+            out = out + r / (s - p)
+            if p.imag != 0:
+                out = out + np.conj(r) / (s - np.conj(p))
+        return out
+
+    def state_space(self):
+        """Real realization (A, b, c, d, e): K(s) = d + e s + c (sI - A)^-1 b.
+
+        The half-space states q obey dq/dt = A q + b w_hs, and the force is
+        F = d w_hs + e dw_hs/dt + c q.
+        """
+        A, b = _real_block(self.poles)
+        return A, b, np.asarray(self.coef, float), self.d, self.e
+
+    def state_space_response(self, frequency):
+        """K(i omega) evaluated from :meth:`state_space` by a linear solve [N/m]."""
+        A, b, c, d, e = self.state_space()
+        s = 2j * np.pi * np.atleast_1d(np.asarray(frequency, float))
+        n = A.shape[0]
+        out = np.empty(s.shape, complex)
+        for i, si in enumerate(s):
+            out[i] = d + e * si + c @ np.linalg.solve(si * np.eye(n) - A, b)
+        return out.reshape(np.shape(frequency))
+
+
+def fit_half_space(*, c_p, c_s, rho, radius, band=FIT_BAND, points=400, tol=1e-3,
+                   target=1e-4, max_pairs=8, passivity_band=None, passivity_points=20000):
+    r"""Stable, passive rational model of the loss-less half-space stiffness :math:`K_{hs}=1/\alpha_{hs}`.
+
+    :math:`\alpha_{hs}` is the Miller-Pursey disk receptance of eqs (10)-(13)
+    (:func:`vsoil.halfspace.receptance`, no loss factor eta). The form is
+
+    .. math:: K(s) = d + e\,s + \sum_{i=1}^{n}\frac{r_i}{s-p_i},\qquad
+       K(0) = d - \sum_i \frac{r_i}{p_i} = K_{hs}(0)\ \text{(imposed exactly)},
+
+    fitted by :func:`vector_fit` with relative weights 1/|K| on ``points``
+    log-spaced frequencies over ``band``. The order grows (one pole pair at a
+    time) until the maximum relative error is <= ``target`` and the model is
+    passive; it must end <= ``tol`` or ``RuntimeError`` is raised.
+
+    Stability: all Re p_i < 0 (pole flipping). Passivity (e^{+i omega t}): Im K(i omega)
+    >= 0 checked on ``passivity_points`` log-spaced frequencies over
+    ``passivity_band`` (default band[0]/100 to 100 band[1]); beyond it Im K ~ e omega
+    with e > 0.
+
+    Parameters
+    ----------
+    c_p : float
+        P-wave speed [m/s].
+    c_s : float
+        S-wave speed [m/s].
+    rho : float
+        Density [kg/m^3].
+    radius : float
+        Contact (disk) radius r [m].
+    band : (f_lo, f_hi)
+        Fit band [Hz].
+    points : int
+        Fit grid size (log-spaced over ``band``).
+    tol : float
+        Required maximum relative error [-].
+    target : float
+        Aimed-for maximum relative error; the order stops growing once reached [-].
+    max_pairs : int
+        Largest number of pole pairs tried.
+    passivity_band : (f_lo, f_hi), optional
+        Band of the passivity check [Hz] (default band[0]/100 to 100 band[1]).
+    passivity_points : int
+        Size of the log-spaced passivity grid.
+
+    Returns
+    -------
+    RationalStiffness
+
+    Raises
+    ------
+    ValueError
+        Non-positive material parameters or band edges, or a decreasing band.
+    RuntimeError
+        No stable, passive fit within ``tol`` up to ``max_pairs`` pole pairs.
+    """
+    c_p, c_s, rho, radius = (_pos(n, v) for n, v in
+                             (("c_p", c_p), ("c_s", c_s), ("rho", rho), ("radius", radius)))
+    lo, hi = (_pos("band[0]", band[0]), _pos("band[1]", band[1]))
+    if not lo < hi:
+        raise ValueError(f"band must be increasing, got {band!r}")
+    mat = dict(c_p=c_p, c_s=c_s, rho=rho, radius=radius)
+    f = np.geomspace(lo, hi, int(points))
+    K = 1.0 / halfspace.receptance(f, **mat)
+    k0 = float((1.0 / halfspace.receptance(0.0, **mat)).real)
+    f_chk = np.geomspace(lo, hi, 4 * int(points) + 1)
+    K_chk = 1.0 / halfspace.receptance(f_chk, **mat)
+    pb = (lo / 100.0, hi * 100.0) if passivity_band is None else tuple(passivity_band)
+    f_pas = np.geomspace(pb[0], pb[1], int(passivity_points))
+    w_s = 2.0 * np.pi * hi  # scaling of s
+    s = 2j * np.pi * f / w_s
+    best = None
+    for n_pairs in range(1, int(max_pairs) + 1):
+        poles, coef, d, e = vector_fit(s, K / k0, n_pairs=n_pairs, weight=np.abs(k0 / K),
+                                       static=1.0)
+        # undo the scaling: p = w_s p~, r = k0 w_s r~, d = k0 d~, e = k0 e~ / w_s
+        model = RationalStiffness(
+            poles=poles * w_s, coef=coef * k0 * w_s, d=d * k0, e=e * k0 / w_s, band=(lo, hi),
+            max_rel_error=np.nan, rms_rel_error=np.nan, check_rel_error=np.nan,
+            passivity_margin=np.nan, passivity_band=pb, static_stiffness=k0, soil=mat)
+        err = np.abs(model(f) - K) / np.abs(K)
+        Kp = model(f_pas)
+        margin = float(np.min(Kp.imag / np.abs(Kp)))
+        stable = bool(np.all(model.all_poles.real < 0))
+        model = RationalStiffness(**{**model.__dict__, "max_rel_error": float(err.max()),
+                                     "rms_rel_error": float(np.sqrt(np.mean(err**2))),
+                                     "check_rel_error": float(np.max(np.abs(model(f_chk) - K_chk)
+                                                                     / np.abs(K_chk))),
+                                     "passivity_margin": margin})
+        ok = stable and margin >= 0.0 and model.e > 0.0
+        if ok and (best is None or model.max_rel_error < best.max_rel_error):
+            best = model
+        if ok and model.max_rel_error <= target:
+            break
+    if best is None or best.max_rel_error > tol:
+        raise RuntimeError(f"no stable passive rational fit with max relative error <= {tol} "
+                           f"up to {max_pairs} pole pairs")
+    return best
