@@ -20,7 +20,7 @@ from tests.conftest import ROOT
 
 PACKAGE = ROOT / "vsoil"
 #: Rank of each layer; a module may import only its own rank or lower.
-LAYERS = {"physics": 0, "io": 1, "study": 2, "paper": 3, "plots": 4, "cli": 4}
+LAYERS = {"physics": 0, "io": 1, "study": 2, "paper": 3, "plots": 4, "cli": 4, "__main__": 4}
 FORBIDDEN_IN_PHYSICS = ("yaml", "xarray", "netCDF4", "matplotlib", "rerun", "snakemake", "jsonschema",
                         "vsoil.io", "vsoil.study", "vsoil.paper", "vsoil.plots", "vsoil.cli")
 
