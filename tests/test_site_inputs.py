@@ -339,3 +339,22 @@ def test_example_site_config_resolves_raw_inputs_to_the_generating_model():
     assert abs(case["roughness"]["n"] - 2.1) < 3 * d["roughness"]["n_std"]
     assert abs(case["roughness"]["c_sp"] - 5e-4) < 3 * d["roughness"]["c_sp_std"]
     assert d["roughness"]["iso8608_class"] == "G"
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_survey_of_pure_noise_yields_no_wave_speed(shot, seed):
+    """Records of noise only (same level as the site's records) carry no wave: the SNR
+    against the pre-trigger window accepts nothing, and the survey is refused."""
+    t, rec, off = shot
+    noise = np.random.default_rng(seed).standard_normal(rec.shape) * np.abs(rec).max() * 1e-2
+    with pytest.raises(ValueError, match="no usable dispersion"):
+        sasw.wave_speeds_from_survey(t, noise, off, band=SASW_BAND, c_p=C_P)
+
+
+def test_survey_without_noise_window_uses_the_pretrigger(shot):
+    """The default noise window is the first tenth of the record (the example's 0-0.2 s
+    pre-trigger): the site c_R is recovered as with the explicit window."""
+    t, rec, off = shot
+    auto = sasw.wave_speeds_from_survey(t, rec, off, band=SASW_BAND, c_p=C_P)
+    assert abs(auto.c_r - C_R) < 3 * auto.c_r_std
+    assert auto.points > 100

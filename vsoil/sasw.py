@@ -78,6 +78,10 @@ MIN_SOURCE_DISTANCE_WAVELENGTHS = 0.5
 #: vsoil.soil rejects by default (c_P/c_S < sqrt 2), is excluded to keep the root unique.
 NU_BRACKET = (0.0, 0.4999)
 #: MAD -> standard deviation for Gaussian data, and the efficiency factor of the median.
+#: Fraction of a single-blow record taken as pre-trigger noise when no noise window is given.
+PRETRIGGER_FRACTION = 0.1
+#: Fewest accepted phase velocities (over all pairs, in the band) for a site c_R.
+MIN_DISPERSION_POINTS = 10
 _MAD_TO_SIGMA = 1.4826
 _MEDIAN_SE = 1.2533
 
@@ -362,9 +366,11 @@ def robust_speed(pairs, band):
     if not 0 < lo < hi:
         raise ValueError(f"band must satisfy 0 < f_lo < f_hi [Hz], got {band}")
     vals = np.concatenate([p.c[p.accepted & (p.f >= lo) & (p.f <= hi)] for p in pairs])
-    if vals.size < 3:
-        raise ValueError(f"only {vals.size} accepted phase velocities in the band {band} Hz; "
-                         "widen the band, relax the masks or check the receiver spacing")
+    if vals.size < MIN_DISPERSION_POINTS:
+        raise ValueError(f"no usable dispersion: only {vals.size} phase velocities in the band {band} Hz "
+                         f"pass the signal-to-noise / coherence mask and the wavelength filter (at least "
+                         f"{MIN_DISPERSION_POINTS} needed); check that the records carry a surface wave above "
+                         "the pre-trigger noise, the band and the receiver spacing")
     med = float(np.median(vals))
     mad = float(np.median(np.abs(vals - med)))
     return med, _MEDIAN_SE * _MAD_TO_SIGMA * mad / math.sqrt(vals.size), int(vals.size)
@@ -396,7 +402,11 @@ def wave_speeds_from_survey(t, records, offsets, *, band, poisson_ratio=None, c_
         Receiver pairs used: every pair :math:`i<j` or neighbours only.
     **kwargs
         Passed to :func:`phase_velocity` (``noise_window``, ``snr_min``,
-        ``wavelength_limits``, ...).
+        ``wavelength_limits``, ...). Without ``noise_window`` the first
+        :data:`PRETRIGGER_FRACTION` of the record is taken as the pre-trigger noise, so
+        that only frequencies whose power stands ``snr_min`` above the noise at both
+        receivers are accepted; a record without a quiet pre-trigger, or a survey that
+        carries no wave, then yields no usable dispersion (``ValueError``).
 
     Returns
     -------
@@ -436,6 +446,10 @@ def wave_speeds_from_survey(t, records, offsets, *, band, poisson_ratio=None, c_
     off, rec = off[order], rec[order]
     ij = ([(i, j) for i in range(off.size) for j in range(i + 1, off.size)] if pairs == "all"
           else [(i, i + 1) for i in range(off.size - 1)])
+    if kwargs.get("noise_window") is None:
+        # one blow: the SNR against the pre-trigger noise decides what is accepted (the
+        # dynamic-range fallback of phase_velocity would accept a survey of pure noise)
+        kwargs["noise_window"] = (float(t[0]), float(t[0] + PRETRIGGER_FRACTION * (t[-1] - t[0])))
     results = [phase_velocity(t, rec[i], rec[j], off[i], off[j], **kwargs) for i, j in ij]
     c_r, c_r_std, npts = robust_speed(results, band)
 

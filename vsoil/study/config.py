@@ -498,7 +498,7 @@ def prepare_study(paths, *, base=None):
 
 RAW_INPUTS = {
     # block -> (allowed keys, required keys, defaults)
-    "soil.seismic_survey": ({"file", "poisson_ratio", "c_p", "f_min", "f_max"}, {"file"},
+    "soil.seismic_survey": ({"file", "poisson_ratio", "c_p", "f_min", "f_max", "noise_window"}, {"file"},
                             {"f_min": 5.0, "f_max": 60.0}),
     "roughness.profile": ({"file", "omega_min", "omega_max"}, {"file"},
                           {"omega_min": 0.15, "omega_max": 5.0}),

@@ -35,6 +35,8 @@ def resolve_case(case, base):
     if survey is not None:
         t, records, offsets = read_geophone_csv(base / survey["file"])
         kw = {"poisson_ratio": survey["poisson_ratio"]} if "poisson_ratio" in survey else {"c_p": survey["c_p"]}
+        if "noise_window" in survey:
+            kw["noise_window"] = tuple(survey["noise_window"])
         speeds = sasw.wave_speeds_from_survey(t, records, offsets, band=(survey["f_min"], survey["f_max"]), **kw)
         case["soil"].update(c_p=round(float(speeds.c_p), 6), c_s=round(float(speeds.c_s), 6))
         case.setdefault("derived", {})["soil"] = {
