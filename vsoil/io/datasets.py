@@ -80,6 +80,7 @@ def _base_attrs(case, stage):
         "Conventions": "CF-1.10 (complex values as _real/_imag pairs)",
         "time_convention": "exp(+i omega t)",
         "case": json.dumps(case, sort_keys=True),
+        "model_validity": "; ".join(case.get("derived", {}).get("validity", [])) or "within the verified range",
     }
 
 

@@ -24,6 +24,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from ..soil import poisson_ratio, rayleigh_speed
+
 
 class ConfigError(ValueError):
     """An invalid study configuration; the message names file, key and reason."""
@@ -121,12 +123,25 @@ def _expanded_size(node, memo, depth=0):
     return size
 
 
-def _unshared(data):
-    """A copy of loaded YAML data in which no two places share an object (aliases copied)."""
+def unshared_copy(data):
+    """A copy of plain data (dicts, lists, scalars) in which no two places share an object.
+
+    Unlike :func:`copy.deepcopy`, which keeps shared objects shared (a YAML alias stays an
+    alias), every occurrence is copied; and it is several times faster on config data.
+
+    Parameters
+    ----------
+    data : dict, list or scalar
+        Loaded config data.
+
+    Returns
+    -------
+    dict, list or scalar
+    """
     if isinstance(data, dict):
-        return {k: _unshared(v) for k, v in data.items()}
+        return {k: unshared_copy(v) for k, v in data.items()}
     if isinstance(data, list):
-        return [_unshared(v) for v in data]
+        return [unshared_copy(v) for v in data]
     return data
 
 
@@ -182,7 +197,7 @@ def load_yaml(path):
         raise ConfigError(f"{path}: not valid YAML: {exc}") from None
     finally:
         loader.dispose()
-    data = _unshared(data)
+    data = unshared_copy(data)
     try:
         _check_finite(data)
     except ConfigError as exc:
@@ -310,7 +325,43 @@ def validate_case(case, *, where="case", source=None):
         raise ConfigError(f"{prefix}{where}: must be a mapping, got {type(case).__name__}")
     case = _validated(case, {**schema["$defs"]["case"], "$defs": schema["$defs"]}, prefix, [where])
     _physics_checks(case, where, prefix)
+    case.setdefault("derived", {})["validity"] = validity_warnings(case)
     return case
+
+
+#: Mach number V/c_R above which the quasi-static wayside model is flagged, and from which it
+#: is refused: the Doppler factor 1/(1 - M cos theta) neglected by the maps is then 1 +- M.
+MACH_WARN, MACH_REFUSE = 0.1, 0.5
+#: Poisson's ratio above which the disk receptance is flagged (its two quadratures are checked
+#: against each other to nu = 0.49, docs/halfspace.md).
+NU_WARN = 0.49
+#: Fewest passage samples across the contact patch 2r before the rut profile is flagged.
+PATCH_SAMPLES_WARN = 4
+
+
+def validity_warnings(case):
+    """Where a validated case leaves a model's verified range: a list of messages (empty: none).
+
+    Each message names the key; the stages store them in every dataset (``model_validity``)
+    and the workflow prints them before any job. Inputs beyond the hard limits
+    (:data:`MACH_REFUSE`) are refused by :func:`validate_case` instead.
+    """
+    out = []
+    soil = case["soil"]
+    mach = case["speed"] / _rayleigh_speed(soil["c_p"], soil["c_s"])
+    if mach > MACH_WARN:
+        out.append(f"speed: Mach number V/c_R = {mach:.3f} > {MACH_WARN}: the wayside maps neglect the "
+                   f"Doppler factor 1/(1 - M cos theta) (quasi-static moving source); peaks may be off by ~{mach:.0%}")
+    nu = _poisson_ratio(soil["c_p"], soil["c_s"])
+    if nu > NU_WARN:
+        out.append(f"soil.c_p: Poisson's ratio {nu:.4f} > {NU_WARN}: the disk receptance is verified "
+                   f"(fast vs contour quadrature) only up to nu = {NU_WARN}")
+    if "passage" in case:
+        samples = 2.0 * case["contact_radius"] / case["passage"]["dx"]
+        if samples < PATCH_SAMPLES_WARN:
+            out.append(f"passage.dx: the contact patch 2r = {2 * case['contact_radius']:g} m spans only "
+                       f"{samples:.1f} samples; the rut profile is not resolved")
+    return out
 
 
 def _physics_checks(case, where, prefix):
@@ -364,10 +415,30 @@ def _physics_checks(case, where, prefix):
              f"[{freq['min']}, {freq['max']}] Hz")
 
 
+@functools.lru_cache(maxsize=4096)
+def _rayleigh_speed(c_p, c_s):
+    return float(rayleigh_speed(c_p, c_s))
+
+
+@functools.lru_cache(maxsize=4096)
+def _poisson_ratio(c_p, c_s):
+    return float(poisson_ratio(c_p, c_s))
+
+
+def check_speed(case, fail):
+    """Refuse a speed from :data:`MACH_REFUSE` of the Rayleigh speed; ``fail(key, reason)`` raises."""
+    mach = case["speed"] / _rayleigh_speed(case["soil"]["c_p"], case["soil"]["c_s"])
+    if mach >= MACH_REFUSE:
+        fail("speed", f"{case['speed']} m/s is Mach {mach:.2f} of the Rayleigh speed: the quasi-static "
+             f"moving-source model of the wayside maps and passage is meaningless from Mach {MACH_REFUSE} "
+             "(the moving load approaches the critical speed)")
+
+
 def _cross_key_checks(case, fail):
     """Checks between keys that the schema cannot express, so that a valid case runs to its end."""
     freq = case["frequency"]
     way = case["wayside"]
+    check_speed(case, fail)
     for axis in ("x", "y"):
         if not way[axis]["min"] < way[axis]["max"]:
             fail(f"wayside.{axis}", f"min {way[axis]['min']} m must be below max {way[axis]['max']} m")
@@ -424,6 +495,7 @@ def validate_study(study, *, source=None, base=None, check_sweep=True):
     _check_names(study, prefix)
     for name, case in study["cases"].items():
         _physics_checks(case, f"cases.{name}", prefix)
+        case.setdefault("derived", {})["validity"] = validity_warnings(case)
         if base is not None:
             _check_data_files(case, f"cases.{name}", prefix, Path(base))
     for fig, spec in study.get("figures", {}).items():

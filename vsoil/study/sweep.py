@@ -18,7 +18,7 @@ import numpy as np
 
 from .. import assessment, farfield
 from ..linear import band_mean_square
-from .config import ConfigError, validate_case
+from .config import ConfigError, check_speed, unshared_copy, validate_case, validity_warnings
 from .stages import characterize_case, linear_solution
 
 
@@ -62,7 +62,14 @@ def expand_sweep(study):
                 raise ConfigError(f"sweep: points {_label(points[name][0])} and {_label(coords)} would "
                                   f"both be named {name!r}; rename a vehicle or load, or space the speeds "
                                   "further apart")
-            points[name] = (coords, {**copy.deepcopy(case), "speed": float(speed)})
+            point = {**unshared_copy(case), "speed": float(speed)}
+
+            def fail(key, reason, name=name):
+                raise ConfigError(f"sweep point {name}: {where}.{key}: {reason}")
+
+            check_speed(point, fail)
+            point["derived"]["validity"] = validity_warnings(point)
+            points[name] = (coords, point)
     return points
 
 
