@@ -109,6 +109,11 @@ def test_linear_state_space_matches_ifft(parts, fit, short_profile):
         a, b = getattr(ff, name), getattr(ss, name)
         assert np.sqrt(np.mean((a - b) ** 2)) <= 1e-3 * np.std(a), name
     assert np.all(ss.sinkage == 0) and np.all(ss.rut_depth == 0)
+    # a progress callback sees the integration advance to its end and changes nothing
+    seen = []
+    again = simulate_passage(short_profile, **parts, nonlinear=False, fit=fit, progress=seen.append)
+    assert seen[0] == 0.0 and seen[-1] == 1.0 and np.all(np.diff(seen) >= 0) and len(seen) > 10
+    assert np.array_equal(again.contact_force, ss.contact_force)
 
 
 def test_ratchet_sinkage_non_decreasing_and_rut_positive(ref, parts, fit):

@@ -419,7 +419,7 @@ def rut_from_sinkage(time, sinkage, *, path_x, speed, radius):
 def simulate_passage(profile, *, soil, vehicle, radius, speed, rheology=None, nonlinear=True,
                      rule="ratchet", fit=None, include_static_load=False, warmup=None,
                      initial="periodic", input_upsample=2, rate_filter=None, method="LSODA",
-                     rtol=1e-6, atol_scale=1e-9, max_step=None):
+                     rtol=1e-6, atol_scale=1e-9, max_step=None, progress=None):
     r"""Passage of the quarter car over a seeded profile, state space + solve_ivp.
 
     Model (dynamic parts about the static equilibrium):
@@ -501,6 +501,10 @@ def simulate_passage(profile, *, soil, vehicle, radius, speed, rheology=None, no
         force scale k_a y_rms, ...) [-].
     max_step : float, optional
         Largest solver step [s]; default 2 dt_out.
+    progress : callable, optional
+        Called as ``progress(fraction)`` with the fraction [-] of the record integrated,
+        about every 1 % of it (for a progress line in long runs); it does not change
+        the result.
 
     Returns
     -------
@@ -600,6 +604,9 @@ def simulate_passage(profile, *, soil, vehicle, radius, speed, rheology=None, no
         return out, F
 
     def rhs(t, z):
+        if progress is not None and t >= next_report[0]:
+            progress((t - t0) / (t_end - t0))
+            next_report[0] = t + 0.01 * (t_end - t0)
         return rhs_parts(t, z)[0]
 
     # linear Jacobian (exact for nonlinear=False)
@@ -658,7 +665,10 @@ def simulate_passage(profile, *, soil, vehicle, radius, speed, rheology=None, no
         z0[:7 + nh] = _periodic_state(profile, V, vehicle, tyre, fit, t0)
         if filt:
             z0[iy + 1] = _periodic_state(profile, V, vehicle, tyre, fit, t0, force_rate=True)
+    next_report = [t0]
     sol = integrate.solve_ivp(rhs, (t0, t_end), z0, method=method, **kw)
+    if progress is not None:
+        progress(1.0)
     wall = _time.perf_counter() - wall
     if sol.status != 0:
         raise RuntimeError(f"passage ODE failed: {sol.message}")

@@ -22,6 +22,7 @@ from ..passage import PassageResult, simulate_passage
 from ..roughness import roughness_realization
 from ..vehicle import vehicle_from_config
 from .config import validate_case
+from .progress import progress_logger
 from .stages import characterize_case
 
 __all__ = ["PassageStage", "case_profile", "passage_inputs", "run_passage"]
@@ -136,7 +137,7 @@ def run_passage(case):
     inputs = _inputs(case)
     profile = _profile(case, length=p["length"], dx=p["dx"], seed=p["seed"])
     result = simulate_passage(profile, **inputs, rheology=rheo, nonlinear=rheo is not None,
-                              rule=p["rule"])
+                              rule=p["rule"], progress=progress_logger("passage ODE"))
     soil = inputs["soil"]
     gx = np.linspace(p["field_x"][0], p["field_x"][1], int(p["field_x"][2]))
     gy = np.linspace(p["field_y"][0], p["field_y"][1], int(p["field_y"][2]))
