@@ -117,26 +117,26 @@ def _wk_sections_analog():
 
 
 def wk_weighting(frequency):
-    """Complex frequency response of the ISO 2631-1 W_k weighting [-].
+    r"""Compute the complex frequency response of the ISO 2631-1 W_k weighting.
 
     H(s) = H_h H_l H_t H_s evaluated at s = j 2 pi f with the parameters
     :data:`WK_PARAMETERS` ([1] Annex A, [5]):
 
     .. math::
-        H_h = \\frac{s^2}{s^2 + \\omega_1 s/Q_1 + \\omega_1^2},\\;
-        H_l = \\frac{\\omega_2^2}{s^2 + \\omega_2 s/Q_2 + \\omega_2^2},\\;
-        H_t = \\frac{1 + s/\\omega_3}{1 + s/(Q_4\\omega_4) + s^2/\\omega_4^2},\\;
-        H_s = K\\frac{s^2 + \\omega_5 s/Q_5 + \\omega_5^2}{s^2 + \\omega_6 s/Q_6 + \\omega_6^2}
+        H_h = \frac{s^2}{s^2 + \omega_1 s/Q_1 + \omega_1^2},\;
+        H_l = \frac{\omega_2^2}{s^2 + \omega_2 s/Q_2 + \omega_2^2},\;
+        H_t = \frac{1 + s/\omega_3}{1 + s/(Q_4\omega_4) + s^2/\omega_4^2},\;
+        H_s = K\frac{s^2 + \omega_5 s/Q_5 + \omega_5^2}{s^2 + \omega_6 s/Q_6 + \omega_6^2}
 
     Parameters
     ----------
     frequency : array_like
-        Frequency [Hz], finite and >= 0.
+        Frequency, finite and >= 0 [Hz].
 
     Returns
     -------
-    numpy.ndarray of complex
-        W_k(f); ``abs()`` gives the weighting factor of [1] Table 3.
+    numpy.ndarray
+        W_k(f), complex; ``abs()`` gives the weighting factor of [1] Table 3 [-].
     """
     f = _frequency(frequency)
     s = 1j * TWO_PI * f
@@ -147,7 +147,7 @@ def wk_weighting(frequency):
 
 
 def wk_sos(fs):
-    """Digital W_k filter by the bilinear transform, as second-order sections.
+    """Design the digital W_k filter by the bilinear transform, as second-order sections.
 
     Each analog section is mapped with the bilinear transform (as in [4])
     after pre-warping its own characteristic frequencies f_i to
@@ -158,14 +158,15 @@ def wk_sos(fs):
     Parameters
     ----------
     fs : float
-        Sampling rate [Hz]; must exceed 2 f2 = 200 Hz so that the 100 Hz band
+        Sampling rate; must exceed 2 f2 = 200 Hz so that the 100 Hz band
         limit lies below the Nyquist frequency (use ``method="fft"`` in
-        :func:`wk_filter` for slower rates).
+        :func:`wk_filter` for slower rates) [Hz].
 
     Returns
     -------
-    numpy.ndarray, shape (4, 6)
-        Second-order sections for :func:`scipy.signal.sosfilt`.
+    numpy.ndarray
+        Second-order sections, shape (4, 6), for :func:`scipy.signal.sosfilt`
+        [filter coefficients, -].
     """
     fs = positive_scalar("sampling rate fs", fs)
     p = WK_PARAMETERS
@@ -194,15 +195,15 @@ def wk_sos(fs):
 
 
 def wk_filter(acceleration, fs, method="iir"):
-    """W_k-weighted acceleration time history a_w(t) [m/s^2].
+    """Weight an acceleration time history with W_k, giving a_w(t).
 
     Parameters
     ----------
     acceleration : array_like
-        Unweighted vertical acceleration a(t) [m/s^2], uniformly sampled, 1-D.
+        Unweighted vertical acceleration a(t), uniformly sampled, 1-D [m/s^2].
     fs : float
         Sampling rate [Hz].
-    method : {"iir", "fft"}
+    method : {"iir", "fft"}, optional
         ``"iir"``: causal recursive filter from :func:`wk_sos` (what an ISO 8041
         instrument does; the filter starts from rest, so the first few seconds
         carry the start-up transient of the 0.4 Hz high pass).
@@ -214,7 +215,7 @@ def wk_filter(acceleration, fs, method="iir"):
     Returns
     -------
     numpy.ndarray
-        a_w(t) [m/s^2], same length as ``acceleration``.
+        Weighted acceleration a_w(t), same length as ``acceleration`` [m/s^2].
     """
     x = series("acceleration", acceleration)
     fs = positive_scalar("sampling rate fs", fs)
@@ -231,13 +232,24 @@ def wk_filter(acceleration, fs, method="iir"):
 
 
 def rms(x):
-    """Root mean square of a sampled history [unit of x]."""
+    """Compute the root mean square of a sampled history.
+
+    Parameters
+    ----------
+    x : array_like
+        Samples [any unit].
+
+    Returns
+    -------
+    float
+        RMS value [unit of x].
+    """
     x = series("signal", x)
     return float(np.sqrt(np.mean(x**2)))
 
 
 def weighted_rms(acceleration, fs, method="iir", discard=0.0):
-    """Frequency-weighted r.m.s. acceleration a_w, ISO 2631-1 eq (1) [m/s^2].
+    """Compute the frequency-weighted r.m.s. acceleration a_w, ISO 2631-1 eq (1).
 
     Parameters
     ----------
@@ -245,16 +257,16 @@ def weighted_rms(acceleration, fs, method="iir", discard=0.0):
         Unweighted vertical acceleration [m/s^2].
     fs : float
         Sampling rate [Hz].
-    method : {"iir", "fft"}
+    method : {"iir", "fft"}, optional
         See :func:`wk_filter`.
-    discard : float
-        Initial duration [s] left out of the average (e.g. the IIR start-up
-        transient, ~10 s for the 0.4 Hz high pass to settle to 1e-7).
+    discard : float, optional
+        Initial duration left out of the average (e.g. the IIR start-up
+        transient, ~10 s for the 0.4 Hz high pass to settle to 1e-7) [s].
 
     Returns
     -------
     float
-        a_w [m/s^2].
+        Weighted r.m.s. acceleration :term:`a_w` [m/s^2].
     """
     aw = wk_filter(acceleration, fs, method=method)
     start = int(round(float(discard) * float(fs)))
@@ -264,24 +276,24 @@ def weighted_rms(acceleration, fs, method="iir", discard=0.0):
 
 
 def running_rms(weighted_acceleration, fs, tau=1.0):
-    """Running r.m.s. with linear integration over tau, ISO 2631-1 eq (2) [m/s^2].
+    r"""Compute the running r.m.s. with linear integration over tau, ISO 2631-1 eq (2).
 
-    .. math:: a_w(t_0) = \\left[\\frac{1}{\\tau}\\int_{t_0-\\tau}^{t_0} a_w^2(t)\\,dt\\right]^{1/2}
+    .. math:: a_w(t_0) = \left[\frac{1}{\tau}\int_{t_0-\tau}^{t_0} a_w^2(t)\,dt\right]^{1/2}
 
     Parameters
     ----------
     weighted_acceleration : array_like
-        a_w(t) [m/s^2] (already W_k weighted).
+        Weighted acceleration a_w(t) (already W_k weighted) [m/s^2].
     fs : float
         Sampling rate [Hz].
-    tau : float
-        Integration time [s]; ISO 2631-1 recommends 1 s.
+    tau : float, optional
+        Integration time; ISO 2631-1 recommends 1 s [s].
 
     Returns
     -------
     numpy.ndarray
-        a_w(t0) for every t0 with a full window behind it (length N - M + 1,
-        M = round(tau fs) samples) [m/s^2].
+        Running r.m.s. a_w(t0) for every t0 with a full window behind it (length
+        N - M + 1, M = round(tau fs) samples) [m/s^2].
     """
     x = series("weighted_acceleration", weighted_acceleration)
     fs = positive_scalar("sampling rate fs", fs)
@@ -297,15 +309,40 @@ def running_rms(weighted_acceleration, fs, tau=1.0):
 
 
 def mtvv(weighted_acceleration, fs, tau=1.0):
-    """Maximum transient vibration value, ISO 2631-1 eq (3) [m/s^2].
+    """Compute the maximum transient vibration value, ISO 2631-1 eq (3).
 
     The maximum of :func:`running_rms` with integration time ``tau`` (1 s).
+
+    Parameters
+    ----------
+    weighted_acceleration : array_like
+        Weighted acceleration a_w(t) [m/s^2].
+    fs : float
+        Sampling rate [Hz].
+    tau : float, optional
+        Integration time [s].
+
+    Returns
+    -------
+    float
+        MTVV [m/s^2].
     """
     return float(np.max(running_rms(weighted_acceleration, fs, tau)))
 
 
 def crest_factor(weighted_acceleration):
-    """Crest factor max|a_w(t)| / a_w, ISO 2631-1 6.2.1 [-]."""
+    """Compute the crest factor max|a_w(t)| / a_w, ISO 2631-1 6.2.1.
+
+    Parameters
+    ----------
+    weighted_acceleration : array_like
+        Weighted acceleration a_w(t) [m/s^2].
+
+    Returns
+    -------
+    float
+        Crest factor [-].
+    """
     x = series("weighted_acceleration", weighted_acceleration)
     r = rms(x)
     if r == 0.0:
@@ -314,18 +351,23 @@ def crest_factor(weighted_acceleration):
 
 
 def vdv(weighted_acceleration, fs):
-    """Fourth-power vibration dose value, ISO 2631-1 eq (5) [m s^-1.75].
+    r"""Compute the fourth-power vibration dose value, ISO 2631-1 eq (5).
 
-    .. math:: VDV = \\left[\\int_0^T a_w^4(t)\\,dt\\right]^{1/4}
+    .. math:: VDV = \left[\int_0^T a_w^4(t)\,dt\right]^{1/4}
 
     evaluated as (sum a_w^4 / fs)^(1/4) (rectangle rule over the samples).
 
     Parameters
     ----------
     weighted_acceleration : array_like
-        a_w(t) [m/s^2].
+        Weighted acceleration a_w(t) [m/s^2].
     fs : float
         Sampling rate [Hz].
+
+    Returns
+    -------
+    float
+        Vibration dose value :term:`VDV` [m s^-1.75].
     """
     x = series("weighted_acceleration", weighted_acceleration)
     fs = positive_scalar("sampling rate fs", fs)
@@ -333,9 +375,9 @@ def vdv(weighted_acceleration, fs):
 
 
 def weighted_rms_from_psd(frequency, psd):
-    """a_w from a one-sided acceleration PSD [m/s^2].
+    r"""Compute a_w from a one-sided acceleration PSD.
 
-    .. math:: a_w = \\left[\\int |W_k(f)|^2 S_{aa}(f)\\,df\\right]^{1/2}
+    .. math:: a_w = \left[\int |W_k(f)|^2 S_{aa}(f)\,df\right]^{1/2}
 
     integrated with the trapezoid rule on the given grid. The grid should
     cover the band where |W_k|^2 S_aa matters (for ride: ~0.3 to ~150 Hz);
@@ -344,14 +386,14 @@ def weighted_rms_from_psd(frequency, psd):
     Parameters
     ----------
     frequency : array_like
-        Strictly increasing frequencies [Hz], >= 0.
+        Strictly increasing frequencies, >= 0 [Hz].
     psd : array_like
-        One-sided acceleration PSD S_aa(f) [(m/s^2)^2/Hz], >= 0, same shape.
+        One-sided acceleration PSD S_aa(f), >= 0, same shape [(m/s^2)^2/Hz].
 
     Returns
     -------
     float
-        a_w [m/s^2].
+        Weighted r.m.s. acceleration :term:`a_w` [m/s^2].
     """
     f = _frequency(frequency)
     s = np.asarray(psd, dtype=float)
@@ -365,10 +407,22 @@ def weighted_rms_from_psd(frequency, psd):
 
 
 def acceleration_psd(frequency, displacement_psd):
-    """Acceleration PSD from a displacement PSD, S_aa = (2 pi f)^4 S_zz [(m/s^2)^2/Hz].
+    """Convert a displacement PSD to an acceleration PSD, S_aa = (2 pi f)^4 S_zz.
 
     For vsoil's frequency-domain results, e.g. the sprung-mass displacement
     PSD ``|Y_sprung|^2 / (2 delta_f)`` [m^2/Hz] of :mod:`vsoil.linear`.
+
+    Parameters
+    ----------
+    frequency : array_like
+        Frequency [Hz].
+    displacement_psd : array_like
+        One-sided displacement PSD [m^2/Hz].
+
+    Returns
+    -------
+    numpy.ndarray
+        One-sided acceleration PSD [(m/s^2)^2/Hz].
     """
     f = _frequency(frequency)
     s = np.asarray(displacement_psd, dtype=float)
@@ -380,7 +434,7 @@ def acceleration_psd(frequency, displacement_psd):
 
 
 def comfort_reaction(a_w):
-    """Comfort reaction(s) of ISO 2631-1 Annex C for an overall a_w [m/s^2].
+    """Return the comfort reaction(s) of ISO 2631-1 Annex C for an overall a_w.
 
     The standard's ranges overlap, so a value can carry two labels; all of
     them are returned, mildest first (e.g. 0.55 m/s^2 -> ("a little
@@ -390,11 +444,12 @@ def comfort_reaction(a_w):
     Parameters
     ----------
     a_w : float
-        Overall weighted r.m.s. acceleration [m/s^2], finite and >= 0.
+        Overall weighted r.m.s. acceleration :term:`a_w`, finite and >= 0 [m/s^2].
 
     Returns
     -------
     tuple of str
+        The comfort labels, mildest first.
     """
     a = float(a_w)
     if not np.isfinite(a) or a < 0:
@@ -404,7 +459,29 @@ def comfort_reaction(a_w):
 
 @dataclass(frozen=True)
 class RideAssessment:
-    """ISO 2631-1 ride values of one vertical acceleration record."""
+    """ISO 2631-1 ride values of one vertical acceleration record.
+
+    Parameters
+    ----------
+    a_w : float
+        Weighted r.m.s. acceleration :term:`a_w` [m/s^2].
+    mtvv : float
+        Maximum transient vibration value, tau = 1 s [m/s^2].
+    vdv : float
+        Vibration dose value :term:`VDV` [m s^-1.75].
+    crest_factor : float
+        Crest factor max|a_w(t)| / a_w [-].
+    duration : float
+        Evaluated duration T [s].
+    mtvv_ratio : float
+        MTVV / a_w [-].
+    vdv_ratio : float
+        VDV / (a_w T^(1/4)) [-].
+    comfort : tuple
+        Labels of :func:`comfort_reaction`.
+    basic_method_sufficient : bool
+        Crest factor <= 9 and both ratios below their limits.
+    """
 
     a_w: float            #: weighted r.m.s. acceleration [m/s^2]
     mtvv: float           #: maximum transient vibration value, tau = 1 s [m/s^2]
@@ -418,7 +495,7 @@ class RideAssessment:
 
 
 def ride_assessment(acceleration, fs, method="iir", discard=0.0, tau=1.0):
-    """All ISO 2631-1 ride values of a vertical acceleration record.
+    """Compute all ISO 2631-1 ride values of a vertical acceleration record.
 
     Parameters
     ----------
@@ -426,16 +503,17 @@ def ride_assessment(acceleration, fs, method="iir", discard=0.0, tau=1.0):
         Unweighted vertical acceleration of the seat / sprung mass [m/s^2].
     fs : float
         Sampling rate [Hz].
-    method : {"iir", "fft"}
+    method : {"iir", "fft"}, optional
         Weighting implementation, see :func:`wk_filter`.
-    discard : float
-        Initial duration [s] dropped after weighting (start-up transient).
-    tau : float
+    discard : float, optional
+        Initial duration dropped after weighting (start-up transient) [s].
+    tau : float, optional
         Running-r.m.s. integration time for the MTVV [s].
 
     Returns
     -------
     RideAssessment
+        The values a_w, MTVV, VDV, crest factor and the comfort labels.
     """
     aw_t = wk_filter(acceleration, fs, method=method)
     start = int(round(float(discard) * float(fs)))
@@ -490,7 +568,7 @@ def _building_class(building_class):
 
 
 def din4150_3_guideline(frequency, building_class):
-    """DIN 4150-3 Table 1 foundation guideline value v_i [mm/s].
+    """Return the DIN 4150-3 Table 1 foundation guideline value v_i.
 
     Short-term vibration, any direction at the foundation, as a function of the
     dominant frequency: constant from 1 to 10 Hz, linear from 10 to 50 Hz and
@@ -500,7 +578,7 @@ def din4150_3_guideline(frequency, building_class):
     Parameters
     ----------
     frequency : array_like
-        Dominant frequency [Hz], >= 1 Hz (the table starts at 1 Hz).
+        Dominant frequency, >= 1 Hz (the table starts at 1 Hz) [Hz].
     building_class : int or str
         1 / "commercial" (industrial), 2 / "residential" (dwellings),
         3 / "sensitive" (listed, vibration-sensitive).
@@ -520,7 +598,23 @@ def din4150_3_guideline(frequency, building_class):
 
 @dataclass(frozen=True)
 class Din4150_3Check:
-    """Result of :func:`din4150_3_check`."""
+    """Result of :func:`din4150_3_check`.
+
+    Parameters
+    ----------
+    ppv : float
+        Peak particle velocity :term:`PPV` [mm/s].
+    frequency : float
+        Dominant frequency [Hz].
+    building_class : int
+        1, 2 or 3.
+    guideline : float
+        DIN 4150-3 Table 1 value [mm/s].
+    ratio : float
+        Ratio ppv / guideline [-].
+    complies : bool
+        Whether ppv <= guideline.
+    """
 
     ppv: float              #: peak particle velocity [mm/s]
     frequency: float        #: dominant frequency [Hz]
@@ -536,15 +630,16 @@ def din4150_3_check(ppv, dominant_frequency, building_class):
     Parameters
     ----------
     ppv : float
-        Maximum of the three velocity components' peaks, v_i [mm/s], >= 0.
+        Maximum of the three velocity components' peaks, v_i, >= 0 [mm/s].
     dominant_frequency : float
-        Dominant frequency of that component [Hz], >= 1.
+        Dominant frequency of that component, >= 1 [Hz].
     building_class : int or str
         See :func:`din4150_3_guideline`.
 
     Returns
     -------
     Din4150_3Check
+        Guideline value, ratio and verdict.
     """
     v = float(ppv)
     if not np.isfinite(v) or v < 0:
@@ -579,7 +674,7 @@ DIN4150_2_TABLE1 = {
 
 
 def kb_weighting(frequency):
-    """Complex response of the KB weighting of DIN 4150-2 / DIN 45669-1 [-].
+    """Compute the complex response of the KB weighting of DIN 4150-2 / DIN 45669-1.
 
     H(s) = s / (s + 2 pi f0), f0 = 5.6 Hz, so |H| = 1 / sqrt(1 + (f0/f)^2).
     Applied to the vibration *velocity*.
@@ -587,7 +682,12 @@ def kb_weighting(frequency):
     Parameters
     ----------
     frequency : array_like
-        Frequency [Hz], >= 0.
+        Frequency, >= 0 [Hz].
+
+    Returns
+    -------
+    numpy.ndarray
+        H(j 2 pi f), complex [-].
     """
     f = _frequency(frequency)
     s = 1j * TWO_PI * f
@@ -595,10 +695,10 @@ def kb_weighting(frequency):
 
 
 def kb_f(velocity, fs):
-    """KB_F(t): KB-weighted velocity, exponentially time-weighted r.m.s. [mm/s].
+    r"""Compute KB_F(t), the KB-weighted velocity with exponential r.m.s. time weighting.
 
-    .. math:: KB_F(t) = \\left[\\frac{1}{\\tau}\\int_0^t e^{-(t-\\xi)/\\tau} KB^2(\\xi)\\,d\\xi\\right]^{1/2},
-              \\quad \\tau = 0.125\\ \\mathrm{s}
+    .. math:: KB_F(t) = \left[\frac{1}{\tau}\int_0^t e^{-(t-\xi)/\tau} KB^2(\xi)\,d\xi\right]^{1/2},
+              \quad \tau = 0.125\ \mathrm{s}
 
     The KB high pass is applied by the bilinear transform with the corner
     pre-warped; the exponential average is the exact discrete one-pole
@@ -607,15 +707,15 @@ def kb_f(velocity, fs):
     Parameters
     ----------
     velocity : array_like
-        Unweighted velocity v(t) [mm/s], 1-D.
+        Unweighted velocity v(t), 1-D [mm/s].
     fs : float
-        Sampling rate [Hz], > 2 x 5.6 Hz (in practice >= 200 Hz for the 1-80 Hz
-        range of DIN 4150-2).
+        Sampling rate, > 2 x 5.6 Hz (in practice >= 200 Hz for the 1-80 Hz
+        range of DIN 4150-2) [Hz].
 
     Returns
     -------
     numpy.ndarray
-        KB_F(t) [mm/s] (DIN 4150-2 uses the number without unit).
+        KB_F(t); DIN 4150-2 uses the number without unit [mm/s].
     """
     v = series("velocity", velocity)
     fs = positive_scalar("sampling rate fs", fs)
@@ -632,12 +732,25 @@ def kb_f(velocity, fs):
 
 
 def kb_fmax(velocity, fs):
-    """Maximum weighted vibration severity KB_Fmax = max KB_F(t) [-]."""
+    """Compute the maximum weighted vibration severity KB_Fmax = max KB_F(t).
+
+    Parameters
+    ----------
+    velocity : array_like
+        Unweighted velocity v(t) [mm/s].
+    fs : float
+        Sampling rate [Hz].
+
+    Returns
+    -------
+    float
+        KB_Fmax, the number of mm/s without unit [-].
+    """
     return float(np.max(kb_f(velocity, fs)))
 
 
 def kb_ftm(kb_f_history, fs, takt=KB_TAKT):
-    """Takt-maximal effective value KB_FTm, DIN 4150-2 eq (3) [-].
+    """Compute the takt-maximal effective value KB_FTm, DIN 4150-2 eq (3).
 
     KB_FTm = sqrt(mean(KB_FTi^2)) over the N complete 30 s takts of the
     record, with KB_FTi the maximum of KB_F(t) in takt i and KB_FTi <= 0.1
@@ -649,8 +762,13 @@ def kb_ftm(kb_f_history, fs, takt=KB_TAKT):
         KB_F(t) from :func:`kb_f` [-].
     fs : float
         Sampling rate [Hz].
-    takt : float
-        Takt length [s] (30 s in DIN 4150-2).
+    takt : float, optional
+        Takt length (30 s in DIN 4150-2) [s].
+
+    Returns
+    -------
+    float
+        KB_FTm [-].
     """
     x = series("kb_f_history", kb_f_history)
     fs = positive_scalar("sampling rate fs", fs)
@@ -664,7 +782,7 @@ def kb_ftm(kb_f_history, fs, takt=KB_TAKT):
 
 
 def kb_ftr(kb_ftm_value, exposure_time, time_of_day="day"):
-    """Assessment vibration severity KB_FTr = KB_FTm sqrt(T_e / T_r), eq (4a) [-].
+    """Compute the assessment vibration severity KB_FTr = KB_FTm sqrt(T_e / T_r), eq (4a).
 
     Without the rest-time surcharge of eq (5).
 
@@ -674,8 +792,13 @@ def kb_ftr(kb_ftm_value, exposure_time, time_of_day="day"):
         KB_FTm [-].
     exposure_time : float
         Exposure time T_e within the assessment period [s].
-    time_of_day : {"day", "night"}
+    time_of_day : {"day", "night"}, optional
         T_r = 16 h by day, 8 h by night.
+
+    Returns
+    -------
+    float
+        KB_FTr [-].
     """
     if time_of_day not in DIN4150_2_ASSESSMENT_PERIOD:
         raise ValueError(f"time_of_day must be 'day' or 'night', got {time_of_day!r}")
@@ -689,16 +812,21 @@ def kb_ftr(kb_ftm_value, exposure_time, time_of_day="day"):
 
 
 def din4150_2_guide_values(area="residential", time_of_day="day"):
-    """DIN 4150-2 Table 1 guide values (A_u, A_o, A_r) [-].
+    """Return the DIN 4150-2 Table 1 guide values (A_u, A_o, A_r).
 
     Parameters
     ----------
-    area : {"industrial", "commercial", "mixed", "residential", "sensitive"}
+    area : {"industrial", "commercial", "mixed", "residential", "sensitive"}, optional
         Rows 1-5 of Table 1 (industrial areas; commercial areas; core/village/
         mixed areas; general and pure residential areas; special areas such as
         hospitals).
-    time_of_day : {"day", "night"}
+    time_of_day : {"day", "night"}, optional
         Day 06-22 h, night 22-06 h.
+
+    Returns
+    -------
+    tuple of float
+        ``(A_u, A_o, A_r)`` [-].
     """
     if area not in DIN4150_2_TABLE1:
         raise ValueError(f"unknown area {area!r}; use one of {sorted(DIN4150_2_TABLE1)}")
@@ -714,6 +842,17 @@ def din4150_2_check(kb_fmax_value, area="residential", time_of_day="day", kb_ftr
     met if KB_FTr <= A_r; without ``kb_ftr_value`` the verdict is ``None``
     (undetermined). Source-specific rules of 6.5 (rare events, railways,
     construction sites) and the 15 % measurement allowance are not applied.
+
+    Parameters
+    ----------
+    kb_fmax_value : float
+        KB_Fmax [-].
+    area : {"industrial", "commercial", "mixed", "residential", "sensitive"}, optional
+        Row of Table 1, see :func:`din4150_2_guide_values`.
+    time_of_day : {"day", "night"}, optional
+        Assessment period.
+    kb_ftr_value : float, optional
+        KB_FTr [-]; needed when A_u < KB_Fmax <= A_o.
 
     Returns
     -------

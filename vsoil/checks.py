@@ -40,18 +40,24 @@ def _as_float(name, value):
 
 
 def positive_scalar(name, value):
-    """``value`` as a finite float > 0, else ``ValueError`` naming ``name``.
+    """Return a value as a finite float > 0, or raise ``ValueError`` naming the input.
 
     Parameters
     ----------
     name : str
         What the message calls the input.
     value : float
-        A scalar (any unit).
+        A scalar [any unit].
 
     Returns
     -------
     float
+        ``value`` as a float [unit of the input].
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is not a number, not finite, or not > 0.
     """
     v = _as_float(name, value)
     if not math.isfinite(v) or v <= 0:
@@ -60,23 +66,28 @@ def positive_scalar(name, value):
 
 
 def finite(name, value, *, minimum=None, strict=False):
-    """``value`` as a float array of finite entries, optionally bounded below; else ``ValueError``.
+    """Return a value as a float array of finite entries, optionally bounded below.
 
     Parameters
     ----------
     name : str
         Name of the input, used in the message.
     value : array_like
-        The value to check (any unit).
+        The value to check [any unit].
     minimum : float, optional
-        Lower bound of every entry (same unit as ``value``).
-    strict : bool
+        Lower bound of every entry [same unit as ``value``].
+    strict : bool, optional
         Whether the bound is exclusive (> minimum) rather than inclusive (>= minimum).
 
     Returns
     -------
     numpy.ndarray
-        ``value`` as floats.
+        ``value`` as floats [unit of the input].
+
+    Raises
+    ------
+    ValueError
+        If an entry is not finite or breaks the bound.
     """
     arr = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(arr)):
@@ -87,52 +98,72 @@ def finite(name, value, *, minimum=None, strict=False):
 
 
 def positive(name, value):
-    """``value`` as a float array of finite entries > 0 (:func:`finite` with minimum 0, strict).
-
-    Parameters
-    ----------
-    name, value : str, array_like
-        As in :func:`finite`; every entry must be > 0.
-
-    Returns
-    -------
-    numpy.ndarray
-        ``value`` as floats.
-    """
-    return finite(name, value, minimum=0.0, strict=True)
-
-
-def nonnegative(name, value):
-    """``value`` as a float array of finite entries >= 0 (:func:`finite` with minimum 0).
-
-    Parameters
-    ----------
-    name, value : str, array_like
-        As in :func:`finite`; negative entries are refused.
-
-    Returns
-    -------
-    numpy.ndarray
-        ``value`` as floats.
-    """
-    return finite(name, value, minimum=0.0)
-
-
-def series(name, value, *, promote_scalar=False):
-    """``value`` as a non-empty, finite, 1-D float array (a time history or spectrum).
+    """Return a value as a float array of finite entries > 0 (:func:`finite` with minimum 0, strict).
 
     Parameters
     ----------
     name : str
         Name of the input, used in the message.
     value : array_like
-        The samples (any unit).
-    promote_scalar : bool
+        The value to check; every entry must be > 0 [any unit].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``value`` as floats [unit of the input].
+
+    Raises
+    ------
+    ValueError
+        If an entry is not finite or not > 0.
+    """
+    return finite(name, value, minimum=0.0, strict=True)
+
+
+def nonnegative(name, value):
+    """Return a value as a float array of finite entries >= 0 (:func:`finite` with minimum 0).
+
+    Parameters
+    ----------
+    name : str
+        Name of the input, used in the message.
+    value : array_like
+        The value to check; negative entries are refused [any unit].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``value`` as floats [unit of the input].
+
+    Raises
+    ------
+    ValueError
+        If an entry is not finite or negative.
+    """
+    return finite(name, value, minimum=0.0)
+
+
+def series(name, value, *, promote_scalar=False):
+    """Return a value as a non-empty, finite, 1-D float array (a time history or spectrum).
+
+    Parameters
+    ----------
+    name : str
+        Name of the input, used in the message.
+    value : array_like
+        The samples [any unit].
+    promote_scalar : bool, optional
         Accept a scalar as a series of one sample.
 
     Returns
     -------
     numpy.ndarray
+        ``value`` as floats [unit of the input].
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is not 1-D, empty, or holds NaN or inf.
     """
     arr = np.asarray(value, dtype=float)
     if promote_scalar and arr.ndim == 0:
@@ -147,16 +178,22 @@ def series(name, value, *, promote_scalar=False):
 
 
 def poisson_ratio(nu):
-    """Poisson's ratio ``nu`` [-] as a float in :data:`POISSON_RANGE`, else ``ValueError``.
+    """Return Poisson's ratio as a float in :data:`POISSON_RANGE`, else raise ``ValueError``.
 
     Parameters
     ----------
     nu : float
-        Poisson's ratio [-].
+        Poisson's ratio :term:`nu` [-].
 
     Returns
     -------
     float
+        ``nu`` as a float [-].
+
+    Raises
+    ------
+    ValueError
+        If ``nu`` is not a number in [0, 0.5).
     """
     v = _as_float("Poisson's ratio", nu)
     lo, hi = POISSON_RANGE
@@ -166,23 +203,28 @@ def poisson_ratio(nu):
 
 
 def rheology_parameters(a, B, m, *, prefix="rheology."):
-    """The parameters (a, B, m) of eq (36) as floats: a > 0, B > 0, m in :data:`M_RANGE`.
+    """Return the parameters (a, B, m) of eq (36) as floats: a > 0, B > 0, m in :data:`M_RANGE`.
 
     Parameters
     ----------
     a : float
-        Stress coefficient of eq (36) [1/Pa].
+        Stress coefficient :term:`a` of eq (36) [1/Pa].
     B : float
-        Rate coefficient of eq (36) [s^-1 (Pa/s)^-m].
+        Rate coefficient :term:`B` of eq (36) [s^-1 (Pa/s)^-m].
     m : float
-        Rate exponent of eq (36) [-].
-    prefix : str
+        Rate exponent :term:`m` of eq (36) [-].
+    prefix : str, optional
         Prefix of the names in the messages (``rheology.a`` ...).
 
     Returns
     -------
     tuple of float
-        ``(a, B, m)``.
+        ``(a, B, m)`` [1/Pa, s^-1 (Pa/s)^-m, -].
+
+    Raises
+    ------
+    ValueError
+        Naming the parameter that is not a number or out of range.
     """
     a = positive_scalar(f"{prefix}a", a)
     B = positive_scalar(f"{prefix}B", B)

@@ -221,36 +221,37 @@ def _lamb_integral(r0, med):
 
 
 def normalized_point_load(r0, nu):
-    """Lamb's vertical surface Green's function in Apsel's normalisation [-].
+    r"""Compute Lamb's vertical surface Green's function in Apsel's normalisation.
 
-    Returns :math:`g = \\mu r u_z / P` as a function of the dimensionless distance
-    :math:`r_0 = \\omega r / c_S = k_S r` and Poisson's ratio.
+    Returns :math:`g = \mu r u_z / P` as a function of the dimensionless distance
+    :math:`r_0 = \omega r / c_S = k_S r` and Poisson's ratio.
 
     Parameters
     ----------
     r0 : array_like
-        Dimensionless distance k_S r [-], >= 0 (r0 = 0 gives the static value).
+        Dimensionless distance k_S r, >= 0 (r0 = 0 gives the static value) [-].
     nu : float
-        Poisson's ratio [-], 0 <= nu < 0.5.
+        Poisson's ratio :term:`nu`, 0 <= nu < 0.5 [-].
 
     Returns
     -------
-    ndarray of complex
-        :math:`\\mu r u_z/P` [-], e^{+i omega t} convention.
+    numpy.ndarray
+        Normalised displacement :math:`\mu r u_z/P`, complex, e^{+i omega t}
+        convention [-].
 
     Notes
     -----
-    With s = k / k_S, :math:`\\alpha = \\sqrt{s^2-\\gamma^2}`, :math:`\\beta=\\sqrt{s^2-1}`,
-    :math:`\\gamma = c_S/c_P` and the Rayleigh function
-    :math:`D(s) = (2s^2-1)^2 - 4s^2\\alpha\\beta` (eq 11 with zeta = s/gamma, scaled),
+    With s = k / k_S, :math:`\alpha = \sqrt{s^2-\gamma^2}`, :math:`\beta=\sqrt{s^2-1}`,
+    :math:`\gamma = c_S/c_P` and the Rayleigh function
+    :math:`D(s) = (2s^2-1)^2 - 4s^2\alpha\beta` (eq 11 with zeta = s/gamma, scaled),
 
     .. math::
-       \\frac{\\mu r u_z}{P} = -\\frac{r_0}{2\\pi}\\int_0^\\infty
-       \\frac{s\\,\\alpha(s)}{D(s)} J_0(s r_0)\\,ds ,
+       \frac{\mu r u_z}{P} = -\frac{r_0}{2\pi}\int_0^\infty
+       \frac{s\,\alpha(s)}{D(s)} J_0(s r_0)\,ds ,
 
     the path passing above the Rayleigh pole s_R = c_S/c_R and the branch points
-    (Lamb 1904). See :func:`_lamb_integral` for the contour. The static limit is
-    Boussinesq's :math:`(1-\\nu)/(2\\pi)`. Apsel (1979) Table 5.1 (nu = 1/3) is
+    (Lamb 1904). See ``_lamb_integral`` for the contour. The static limit is
+    Boussinesq's :math:`(1-\nu)/(2\pi)`. Apsel (1979) Table 5.1 (nu = 1/3) is
     reproduced to the printed three decimals *with its signs as printed*, so
     that table is in the e^{+i omega t} convention (Im < 0 near the source).
     Accurate to better than 1e-7 for 0 <= r0 <= ~300.
@@ -266,12 +267,12 @@ def normalized_point_load(r0, nu):
 
 
 def normalized_rayleigh_pole(r0, nu, *, asymptotic=False):
-    """Rayleigh-pole part of :func:`normalized_point_load` [-].
+    r"""Compute the Rayleigh-pole part of :func:`normalized_point_load`.
 
     .. math::
-       g_R(r_0) = \\frac{i r_0 R}{2} H_0^{(2)}(s_R r_0)
-       \\;\\sim\\; \\frac{i R}{2}\\sqrt{\\frac{2 r_0}{\\pi s_R}}\\,
-       e^{-i(s_R r_0 - \\pi/4)},\\qquad R = \\operatorname{Res}_{s_R}\\frac{s\\alpha}{D}
+       g_R(r_0) = \frac{i r_0 R}{2} H_0^{(2)}(s_R r_0)
+       \;\sim\; \frac{i R}{2}\sqrt{\frac{2 r_0}{\pi s_R}}\,
+       e^{-i(s_R r_0 - \pi/4)},\qquad R = \operatorname{Res}_{s_R}\frac{s\alpha}{D}
 
     It is the residue of the H0^(2) half of J0 (closing in the lower half plane,
     clockwise). The asymptotic form (``asymptotic=True``) is the cylindrical
@@ -280,11 +281,16 @@ def normalized_rayleigh_pole(r0, nu, *, asymptotic=False):
     Parameters
     ----------
     r0 : array_like
-        k_S r [-], > 0.
+        Dimensionless distance k_S r, > 0 [-].
     nu : float
-        Poisson's ratio [-].
-    asymptotic : bool
+        Poisson's ratio :term:`nu` [-].
+    asymptotic : bool, optional
         Use the large-argument form of the Hankel function.
+
+    Returns
+    -------
+    numpy.ndarray
+        Normalised Rayleigh-wave displacement g_R, complex [-].
     """
     med = _medium(nu)
     r0 = positive("r0", r0)
@@ -307,7 +313,7 @@ def _dimensional(distance, frequency, c_p, c_s, rho, allow_zero_frequency=True):
 
 
 def point_load_displacement(distance, frequency, *, c_p, c_s, rho):
-    """Vertical surface displacement per unit vertical harmonic point force [m/N].
+    r"""Compute the vertical surface displacement per unit vertical harmonic point force.
 
     Lamb's problem (Lamb 1904) for an elastic half-space, exact (wavenumber
     integral, see :func:`normalized_point_load`), e^{+i omega t} convention.
@@ -315,41 +321,53 @@ def point_load_displacement(distance, frequency, *, c_p, c_s, rho):
     Parameters
     ----------
     distance : array_like
-        Horizontal distance r from the load [m], > 0.
+        Horizontal distance r from the load, > 0 [m].
     frequency : array_like
-        Frequency f [Hz], >= 0 (0 gives Boussinesq's static value). Broadcast
-        against ``distance``.
-    c_p, c_s : float
-        P- and S-wave speeds [m/s] (c_S < c_P, nu >= 0).
+        Frequency f, >= 0 (0 gives Boussinesq's static value); broadcast against
+        ``distance`` [Hz].
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float
+        S-wave speed :term:`c_S`, c_S < c_P, nu >= 0 [m/s].
     rho : float
-        Density [kg/m^3].
+        Density :term:`rho` [kg/m^3].
 
     Returns
     -------
-    ndarray of complex
-        :math:`u_z/P = g(\\omega r/c_S)/(\\mu r)` [m/N], with :math:`\\mu=\\rho c_S^2`.
-        Static limit: :math:`(1-\\nu)/(2\\pi\\mu r)` (Boussinesq).
+    numpy.ndarray
+        Green's function :math:`u_z/P = g(\omega r/c_S)/(\mu r)`, complex, with
+        :math:`\mu=\rho c_S^2`; static limit :math:`(1-\nu)/(2\pi\mu r)`
+        (Boussinesq) [m/N].
     """
     distance, _, r0, nu, mu, _, _ = _dimensional(distance, frequency, c_p, c_s, rho)
     return normalized_point_load(r0, nu) / (mu * distance)
 
 
 def rayleigh_only_point_load(distance, frequency, *, c_p, c_s, rho, asymptotic=False):
-    """Rayleigh-pole (far-field) part of Lamb's point-load solution [m/N].
+    r"""Compute the Rayleigh-pole (far-field) part of Lamb's point-load solution.
 
-    .. math:: \\frac{u_z^R}{P} = \\frac{i k_S R}{2\\mu} H_0^{(2)}(k_R r)
-       \\;\\propto\\; (k_R r)^{-1/2} e^{-i k_R r}
+    .. math:: \frac{u_z^R}{P} = \frac{i k_S R}{2\mu} H_0^{(2)}(k_R r)
+       \;\propto\; (k_R r)^{-1/2} e^{-i k_R r}
 
     Parameters
     ----------
     distance : array_like
-        r [m], > 0.
+        Distance r, > 0 [m].
     frequency : array_like
-        f [Hz], > 0.
-    c_p, c_s, rho : float
-        Wave speeds [m/s] and density [kg/m^3].
-    asymptotic : bool
+        Frequency f, > 0 [Hz].
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float
+        S-wave speed :term:`c_S` [m/s].
+    rho : float
+        Density :term:`rho` [kg/m^3].
+    asymptotic : bool, optional
         Large-argument Hankel form (pure cylindrical spreading).
+
+    Returns
+    -------
+    numpy.ndarray
+        Rayleigh-wave displacement per unit force, complex [m/N].
     """
     distance, _, r0, nu, mu, _, _ = _dimensional(distance, frequency, c_p, c_s, rho,
                                                  allow_zero_frequency=False)
@@ -357,20 +375,20 @@ def rayleigh_only_point_load(distance, frequency, *, c_p, c_s, rho, asymptotic=F
 
 
 def rayleigh_only_error(wavelengths, nu):
-    """Rayleigh-only field against the exact field, at distances in Rayleigh wavelengths.
+    """Compare the Rayleigh-only field with the exact field, at distances in Rayleigh wavelengths.
 
     Parameters
     ----------
     wavelengths : array_like
-        Distance x / lambda_R [-], > 0, lambda_R = c_R / f.
+        Distance x / lambda_R, > 0, lambda_R = c_R / f [-].
     nu : float
-        Poisson's ratio [-].
+        Poisson's ratio :term:`nu` [-].
 
     Returns
     -------
-    complex_error : ndarray
+    complex_error : numpy.ndarray
         :math:`|u^R - u|/|u|` [-].
-    amplitude_ratio : ndarray
+    amplitude_ratio : numpy.ndarray
         :math:`|u^R|/|u|` [-].
     """
     med = _medium(nu)
@@ -404,27 +422,30 @@ def _dominance_distance(nu, tol, criterion, max_wavelengths, step):
 
 def rayleigh_dominance_distance(nu, *, tol=0.1, criterion="complex", max_wavelengths=12.0,
                                 step=0.002):
-    """Distance [Rayleigh wavelengths] beyond which the Rayleigh pole alone is within ``tol``.
+    r"""Find the distance beyond which the Rayleigh pole alone is within ``tol`` of the exact field.
 
     Parameters
     ----------
     nu : float
-        Poisson's ratio [-].
-    tol : float
-        Relative tolerance [-] (default 10 %).
-    criterion : {"complex", "amplitude"}
-        ``"complex"``: :math:`|u^R-u|/|u| \\le` tol (phase included);
-        ``"amplitude"``: :math:`||u^R|/|u| - 1| \\le` tol.
-    max_wavelengths, step : float
-        Search range and final resolution [wavelengths] (coarse scan at 0.1,
-        then the last crossing refined to ``step``).
+        Poisson's ratio :term:`nu` [-].
+    tol : float, optional
+        Relative tolerance (default 10 %) [-].
+    criterion : {"complex", "amplitude"}, optional
+        ``"complex"``: :math:`|u^R-u|/|u| \le` tol (phase included);
+        ``"amplitude"``: :math:`||u^R|/|u| - 1| \le` tol.
+    max_wavelengths : float, optional
+        End of the search range [Rayleigh wavelengths].
+    step : float, optional
+        Final resolution (coarse scan at 0.1, then the last crossing refined to
+        ``step``) [Rayleigh wavelengths].
 
     Returns
     -------
     float
         Smallest x/lambda_R on the search grid such that the criterion holds
-        everywhere beyond it (to ``max_wavelengths``). Body-wave interference
-        makes the error oscillate, so this is the *last* crossing.
+        everywhere beyond it (to ``max_wavelengths``); body-wave interference
+        makes the error oscillate, so this is the *last* crossing [Rayleigh
+        wavelengths].
     """
     if criterion not in ("complex", "amplitude"):
         raise ValueError(f"criterion must be 'complex' or 'amplitude', got {criterion!r}")
@@ -437,20 +458,25 @@ def rayleigh_dominance_distance(nu, *, tol=0.1, criterion="complex", max_wavelen
 # eq (47) and App. C damping
 # --------------------------------------------------------------------------
 def attenuation_coefficient(frequency, eta, c_r):
-    """Material attenuation of Rayleigh waves, App. C eq (C-2) inverted [1/m].
+    r"""Compute the material attenuation of Rayleigh waves, App. C eq (C-2) inverted.
 
-    .. math:: \\alpha(f) = \\frac{\\eta(f)\\,k_R}{2},\\qquad k_R = \\frac{2\\pi f}{c_R}
+    .. math:: \alpha(f) = \frac{\eta(f)\,k_R}{2},\qquad k_R = \frac{2\pi f}{c_R}
 
     Parameters
     ----------
     frequency : array_like
-        f [Hz], >= 0.
+        Frequency f, >= 0 [Hz].
     eta : float, array_like or callable
         Loss factor [-]; an array broadcasts against ``frequency``; a callable is
         called as ``eta(frequency)`` (e.g. ``lambda f: eta0 * (f / f0)**(1 - m)``,
         eq C-6).
     c_r : float
-        Rayleigh speed [m/s].
+        Rayleigh-wave speed :term:`c_R` [m/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        Attenuation alpha(f) [1/m].
     """
     frequency = nonnegative("frequency", frequency)
     c_r = float(positive("c_r", c_r))
@@ -459,11 +485,11 @@ def attenuation_coefficient(frequency, eta, c_r):
 
 def rayleigh_far_field(distance, frequency, *, c_r=None, y_soil=1.0, eta=None, c_p=None,
                        c_s=None):
-    """Far-field Rayleigh-wave displacement of eq (47) [m] (or per unit ``y_soil``).
+    r"""Compute the far-field Rayleigh-wave displacement of eq (47).
 
     .. math::
-       Y_{far}(x,\\omega) = L(x,\\omega)\\,Y_{soil}(\\omega)\\,e^{-i k_R x}\\,e^{-\\alpha(f) x},
-       \\qquad L = (k_R x)^{-1/2},\\quad k_R = \\omega/c_R,\\quad \\alpha = \\eta k_R/2
+       Y_{far}(x,\omega) = L(x,\omega)\,Y_{soil}(\omega)\,e^{-i k_R x}\,e^{-\alpha(f) x},
+       \qquad L = (k_R x)^{-1/2},\quad k_R = \omega/c_R,\quad \alpha = \eta k_R/2
 
     Signs restored as in EQUATIONS.md eq (47): outgoing wave for e^{+i omega t}
     and decaying spreading law. The damping factor is App. C (eqs C-1, C-2); it
@@ -472,18 +498,26 @@ def rayleigh_far_field(distance, frequency, *, c_r=None, y_soil=1.0, eta=None, c
     Parameters
     ----------
     distance : array_like
-        x [m], > 0.
+        Distance x, > 0 [m].
     frequency : array_like
-        f [Hz], > 0; broadcast against ``distance``.
+        Frequency f, > 0; broadcast against ``distance`` [Hz].
     c_r : float, optional
-        Rayleigh speed [m/s]; if None it is computed from ``c_p`` and ``c_s``
-        (root of eq 11).
-    y_soil : complex or array_like
-        Soil displacement under the tyre Y_soil [m], broadcast against frequency.
+        Rayleigh-wave speed :term:`c_R`; if None it is computed from ``c_p`` and
+        ``c_s`` (root of eq 11) [m/s].
+    y_soil : complex or array_like, optional
+        Soil displacement under the tyre :term:`Y_soil`, broadcast against
+        frequency [m].
     eta : float, array_like or callable, optional
-        Low-strain loss factor eta(f) [-] (see :func:`attenuation_coefficient`).
-    c_p, c_s : float, optional
-        Wave speeds [m/s], only used when ``c_r`` is None.
+        Low-strain loss factor eta(f) (see :func:`attenuation_coefficient`) [-].
+    c_p : float, optional
+        P-wave speed :term:`c_P`, only used when ``c_r`` is None [m/s].
+    c_s : float, optional
+        S-wave speed :term:`c_S`, only used when ``c_r`` is None [m/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        Far-field displacement Y_far, complex [m] (or [-] per unit ``y_soil``).
 
     Notes
     -----
@@ -528,17 +562,29 @@ def _blend_weight(r0, r0_switch):
 
 
 def hybrid_point_load(distance, frequency, *, c_p, c_s, rho, switch_wavelengths=None):
-    """Point-load Green's function, exact inside a switch distance, Rayleigh-only outside [m/N].
+    """Compute the point-load Green's function, exact inside a switch distance, Rayleigh-only outside.
 
     Parameters
     ----------
-    distance, frequency : array_like
-        r [m] > 0 and f [Hz] >= 0, broadcast together.
-    c_p, c_s, rho : float
-        Wave speeds [m/s] and density [kg/m^3].
+    distance : array_like
+        Distance r > 0, broadcast against ``frequency`` [m].
+    frequency : array_like
+        Frequency f >= 0 [Hz].
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float
+        S-wave speed :term:`c_S` [m/s].
+    rho : float
+        Density :term:`rho` [kg/m^3].
     switch_wavelengths : float, optional
-        Switch distance in Rayleigh wavelengths; default the 10 % distance of
-        :func:`rayleigh_dominance_distance` (so the error outside is <= 10 %).
+        Switch distance; default the 10 % distance of
+        :func:`rayleigh_dominance_distance` (so the error outside is <= 10 %)
+        [Rayleigh wavelengths].
+
+    Returns
+    -------
+    numpy.ndarray
+        Vertical displacement per unit force G(r, f), complex [m/N].
 
     Notes
     -----
@@ -558,9 +604,9 @@ def hybrid_point_load(distance, frequency, *, c_p, c_s, rho, switch_wavelengths=
 
 def wayside_from_contact_force(distance, frequency, contact_force, *, c_p, c_s, rho,
                                switch_wavelengths=None):
-    """Wayside vertical displacement = contact force x point-load Green's function [m].
+    r"""Compute the wayside vertical displacement as contact force x point-load Green's function.
 
-    .. math:: Y(x,\\omega) = F(\\omega)\\,G(x,\\omega)
+    .. math:: Y(x,\omega) = F(\omega)\,G(x,\omega)
 
     with G from :func:`hybrid_point_load`. This is the physically consistent
     replacement of eq (47)'s normalisation: the source strength is the contact
@@ -568,10 +614,26 @@ def wayside_from_contact_force(distance, frequency, contact_force, *, c_p, c_s, 
 
     Parameters
     ----------
-    distance, frequency : array_like
-        x [m], f [Hz], broadcast together.
-    contact_force : complex array_like
-        F(omega) [N], broadcast against frequency.
+    distance : array_like
+        Distance x, broadcast against ``frequency`` [m].
+    frequency : array_like
+        Frequency f [Hz].
+    contact_force : array_like
+        Contact force :term:`F` (omega), complex, broadcast against frequency [N].
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float
+        S-wave speed :term:`c_S` [m/s].
+    rho : float
+        Density :term:`rho` [kg/m^3].
+    switch_wavelengths : float, optional
+        Exact/Rayleigh-only switch distance (see :func:`hybrid_point_load`)
+        [Rayleigh wavelengths].
+
+    Returns
+    -------
+    numpy.ndarray
+        Wayside displacement Y(x, omega), complex [m].
     """
     return np.asarray(contact_force) * hybrid_point_load(
         distance, frequency, c_p=c_p, c_s=c_s, rho=rho, switch_wavelengths=switch_wavelengths)
@@ -579,24 +641,40 @@ def wayside_from_contact_force(distance, frequency, contact_force, *, c_p, c_s, 
 
 def eq47_amplitude_ratio(distance, frequency, *, c_p, c_s, rho, radius=CONTACT_RADIUS,
                          switch_wavelengths=None):
-    """|eq (47)| / |F G|: eq (47) against the contact-force x Green's-function field [-].
+    r"""Compare eq (47) with the contact-force x Green's-function field, |eq (47)| / |F G|.
 
-    With the same contact force F, :math:`Y_{soil} = \\alpha_{disk} F` and
+    With the same contact force F, :math:`Y_{soil} = \alpha_{disk} F` and
 
     .. math::
-       \\frac{|Y_{far}^{(47)}|}{|F\\,G(x)|} = \\frac{(k_R x)^{-1/2}\\,|\\alpha_{disk}(\\omega)|}
-       {|G(x,\\omega)|}
-       \\;\\xrightarrow{x\\to\\infty}\\; \\frac{\\sqrt{2\\pi}\\,\\mu\\,|\\alpha_{disk}|}{k_S |R|}
+       \frac{|Y_{far}^{(47)}|}{|F\,G(x)|} = \frac{(k_R x)^{-1/2}\,|\alpha_{disk}(\omega)|}
+       {|G(x,\omega)|}
+       \;\xrightarrow{x\to\infty}\; \frac{\sqrt{2\pi}\,\mu\,|\alpha_{disk}|}{k_S |R|}
 
     which is independent of x in the far field (eq 47 has the right spreading but
     a frequency-dependent amplitude error) and falls like x^{-1/2} near the load.
 
     Parameters
     ----------
-    distance, frequency : array_like
-        x [m] and f [Hz] (> 0), broadcast together.
-    radius : float
-        Contact radius [m] of the disk receptance (default 0.178 m).
+    distance : array_like
+        Distance x from the load, broadcast against ``frequency`` [m].
+    frequency : array_like
+        Frequency f > 0 [Hz].
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float
+        S-wave speed :term:`c_S` [m/s].
+    rho : float
+        Density :term:`rho` [kg/m^3].
+    radius : float, optional
+        Contact radius :term:`r` of the disk receptance (default 0.178 m) [m].
+    switch_wavelengths : float, optional
+        Exact/Rayleigh-only switch distance (see :func:`hybrid_point_load`)
+        [Rayleigh wavelengths].
+
+    Returns
+    -------
+    numpy.ndarray
+        Amplitude ratio [-].
     """
     c_p, c_s, _ = _nu_from_speeds(c_p, c_s)
     distance = positive("distance", distance)
@@ -661,26 +739,32 @@ def _green2(r, frequency, eta_f, *, nu, mu, c_s, c_r, r0_switch, exact=False):
 class WaysideMap:
     """Wayside vibration maps on a receiver grid, shape (len(x), len(y)).
 
-    Attributes
+    Parameters
     ----------
-    x, y : ndarray
-        Receiver coordinates along the path and from the path [m].
-    displacement_rms, velocity_rms : ndarray
-        rms vertical displacement [m] and particle velocity [m/s] with the
-        vehicle at ``vehicle_x``.
-    peak_displacement_rms, peak_velocity_rms : ndarray
-        Maximum over the passage of the (quasi-static, running) rms [m], [m/s].
-    ppv : ndarray
-        Peak-particle-velocity estimate [m/s] = peak_factor x peak_velocity_rms.
-    peak_factor : ndarray
+    x : numpy.ndarray
+        Receiver coordinates along the path [m].
+    y : numpy.ndarray
+        Receiver coordinates from the path [m].
+    displacement_rms : numpy.ndarray
+        RMS vertical displacement with the vehicle at ``vehicle_x`` [m].
+    velocity_rms : numpy.ndarray
+        RMS vertical particle velocity with the vehicle at ``vehicle_x`` [m/s].
+    peak_displacement_rms : numpy.ndarray
+        Maximum over the passage of the (quasi-static, running) displacement rms [m].
+    peak_velocity_rms : numpy.ndarray
+        Maximum over the passage of the velocity rms [m/s].
+    ppv : numpy.ndarray
+        Peak-particle-velocity estimate :term:`PPV` = peak_factor x
+        peak_velocity_rms [m/s].
+    peak_factor : numpy.ndarray
         Davenport (1964) Gaussian peak factor [-].
-    effective_duration : ndarray
+    effective_duration : numpy.ndarray
         T_eff = int v_rms^2 dt / max v_rms^2 over the passage [s].
     mach : float
         V / c_R [-].
     interpolation_error : float
-        Max relative error of the log-log distance interpolation of the rms,
-        estimated at the table mid-points [-] (nan if not estimated).
+        Maximum relative error of the log-log distance interpolation of the rms,
+        estimated at the table mid-points (nan if not estimated) [-].
     """
 
     x: np.ndarray
@@ -762,43 +846,51 @@ def wayside_map(x, y, frequency, force_spectrum, *, speed, c_p, c_s, rho, eta=0.
                 vehicle_x=0.0, passage=None, min_distance=CONTACT_RADIUS,
                 switch_wavelengths=None, n_r=1024, chunk_rows=128,
                 estimate_interpolation_error=True):
-    """Wayside vibration maps for a vehicle passing along the x axis (vectorised).
+    r"""Compute wayside vibration maps for a vehicle passing along the x axis (vectorised).
 
     Parameters
     ----------
-    x, y : array_like, 1-D
-        Receiver coordinates along the path and across it [m]; the grid is
-        ``meshgrid(x, y, indexing="ij")``.
-    frequency : array_like, 1-D
-        Strictly increasing frequencies f [Hz] (> 0), the integration grid.
+    x : array_like
+        Receiver coordinates along the path (1-D); the grid is
+        ``meshgrid(x, y, indexing="ij")`` [m].
+    y : array_like
+        Receiver coordinates across the path (1-D) [m].
+    frequency : array_like
+        Strictly increasing frequencies f (> 0), the integration grid (1-D) [Hz].
     force_spectrum : array_like
-        One-sided contact-force PSD S_FF(f) [N^2/Hz] on ``frequency``.
+        One-sided contact-force PSD :term:`S_FF` (f) on ``frequency`` [N^2/Hz].
     speed : float
-        Vehicle speed V [m/s].
-    c_p, c_s, rho : float
-        Wave speeds [m/s] and density [kg/m^3].
-    eta : float, array_like or callable
-        Low-strain loss factor eta(f) [-] for the App. C factor e^{-eta k_R r / 2}
-        (default 0, elastic). Not the compaction loss factor of eq (9).
-    vehicle_x : float
+        Vehicle speed :term:`V` [m/s].
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float
+        S-wave speed :term:`c_S` [m/s].
+    rho : float
+        Density :term:`rho` [kg/m^3].
+    eta : float, array_like or callable, optional
+        Low-strain loss factor eta(f) for the App. C factor e^{-eta k_R r / 2}
+        (default 0, elastic); not the compaction loss factor of eq (9) [-].
+    vehicle_x : float, optional
         Vehicle position for the instantaneous maps [m].
-    passage : (float, float), optional
-        Start and end x of the passage [m]; default (min x, max x).
-    min_distance : float
-        Distances below this are clamped to it [m] (default the contact radius).
+    passage : tuple of float, optional
+        Start and end x of the passage; default (min x, max x) [m].
+    min_distance : float, optional
+        Distances below this are clamped to it (default the contact radius) [m].
     switch_wavelengths : float, optional
-        Exact/Rayleigh-only switch (see :func:`hybrid_point_load`).
-    n_r : int
+        Exact/Rayleigh-only switch (see :func:`hybrid_point_load`) [Rayleigh
+        wavelengths].
+    n_r : int, optional
         Points of the log-spaced distance table.
-    chunk_rows : int
+    chunk_rows : int, optional
         Distance rows per chunk of the (n_r x n_f) table (bounds memory to about
         ``chunk_rows * n_f * 8 * 4`` bytes).
-    estimate_interpolation_error : bool
+    estimate_interpolation_error : bool, optional
         Also evaluate the table at its mid-points to estimate the error.
 
     Returns
     -------
     WaysideMap
+        RMS, passage-peak and PPV maps on the receiver grid.
 
     Notes
     -----
@@ -806,10 +898,10 @@ def wayside_map(x, y, frequency, force_spectrum, *, speed, c_p, c_s, rho, eta=0.
     position x_v the receiver sees a stationary random field with
 
     .. math::
-       \\sigma_u^2(r) = \\int |G(r,f)|^2 e^{-\\eta k_R r} S_{FF}(f)\\,df,\\qquad
-       \\sigma_v^2(r) = \\int (2\\pi f)^2 |G|^2 e^{-\\eta k_R r} S_{FF}\\,df,
+       \sigma_u^2(r) = \int |G(r,f)|^2 e^{-\eta k_R r} S_{FF}(f)\,df,\qquad
+       \sigma_v^2(r) = \int (2\pi f)^2 |G|^2 e^{-\eta k_R r} S_{FF}\,df,
 
-    :math:`r = \\max(\\sqrt{(x-x_v)^2+y^2}, r_{min})`, G from
+    :math:`r = \max(\sqrt{(x-x_v)^2+y^2}, r_{min})`, G from
     :func:`hybrid_point_load` (Doppler and retardation neglected; justified by
     M = V/c_R << 1, see :func:`doppler_check`). The integrals are trapezoidal on
     ``frequency``. Because G depends only on r they are tabulated on a 1-D
@@ -819,10 +911,10 @@ def wayside_map(x, y, frequency, force_spectrum, *, speed, c_p, c_s, rho, eta=0.
     [r_closest, r_farthest], so the peak of the running rms is the range maximum
     of the table over that interval (sparse-table query; no monotonicity assumed).
     PPV: Davenport's Gaussian peak factor
-    :math:`g = \\sqrt{2\\ln\\nu_0 T} + 0.5772/\\sqrt{2\\ln\\nu_0 T}`,
-    :math:`\\nu_0 = \\sqrt{m_2/m_0}` (mean zero-upcrossing rate of the velocity,
-    at the closest distance) and :math:`T = \\int\\sigma_v^2 dt/\\max\\sigma_v^2`;
-    :math:`\\nu_0 T` is clamped at e (g >= 1.82).
+    :math:`g = \sqrt{2\ln\nu_0 T} + 0.5772/\sqrt{2\ln\nu_0 T}`,
+    :math:`\nu_0 = \sqrt{m_2/m_0}` (mean zero-upcrossing rate of the velocity,
+    at the closest distance) and :math:`T = \int\sigma_v^2 dt/\max\sigma_v^2`;
+    :math:`\nu_0 T` is clamped at e (g >= 1.82).
     """
     frequency, s_ff, eta_f = _spectrum_inputs(frequency, force_spectrum, eta)
     pars, speed, c_r = _media(c_p, c_s, rho, speed, switch_wavelengths)
@@ -896,7 +988,7 @@ def wayside_map(x, y, frequency, force_spectrum, *, speed, c_p, c_s, rho, eta=0.
 def wayside_map_reference(x, y, frequency, force_spectrum, *, speed, c_p, c_s, rho, eta=0.0,
                           vehicle_x=0.0, passage=None, min_distance=CONTACT_RADIUS,
                           switch_wavelengths=None, n_positions=201):
-    """Brute-force reference of :func:`wayside_map` (for tests; slow).
+    """Compute :func:`wayside_map` by brute force, as a reference for tests (slow).
 
     Loops over receivers and over a time series of ``n_positions`` equally spaced
     vehicle positions (time step (x_b - x_a)/(V (n-1))), evaluating the hybrid
@@ -905,11 +997,44 @@ def wayside_map_reference(x, y, frequency, force_spectrum, *, speed, c_p, c_s, r
     :func:`wayside_map`; T is the trapezoidal time integral over the series and
     nu_0 is taken at the position of the maximum.
 
+    Parameters
+    ----------
+    x : array_like
+        Receiver coordinates along the path (1-D) [m].
+    y : array_like
+        Receiver coordinates across the path (1-D) [m].
+    frequency : array_like
+        Strictly increasing frequencies f (> 0) [Hz].
+    force_spectrum : array_like
+        One-sided contact-force PSD :term:`S_FF` on ``frequency`` [N^2/Hz].
+    speed : float
+        Vehicle speed :term:`V` [m/s].
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float
+        S-wave speed :term:`c_S` [m/s].
+    rho : float
+        Density :term:`rho` [kg/m^3].
+    eta : float, array_like or callable, optional
+        Low-strain loss factor eta(f) [-].
+    vehicle_x : float, optional
+        Vehicle position for the instantaneous maps [m].
+    passage : tuple of float, optional
+        Start and end x of the passage; default (min x, max x) [m].
+    min_distance : float, optional
+        Distances below this are clamped to it [m].
+    switch_wavelengths : float, optional
+        Exact/Rayleigh-only switch (see :func:`hybrid_point_load`) [Rayleigh
+        wavelengths].
+    n_positions : int, optional
+        Vehicle positions of the time series.
+
     Returns
     -------
-    dict of ndarray, shape (len(x), len(y))
-        ``displacement_rms``, ``velocity_rms``, ``peak_displacement_rms``,
-        ``peak_velocity_rms``, ``ppv``, ``effective_duration``.
+    dict
+        Arrays of shape (len(x), len(y)): ``displacement_rms`` [m],
+        ``velocity_rms`` [m/s], ``peak_displacement_rms`` [m],
+        ``peak_velocity_rms`` [m/s], ``ppv`` [m/s], ``effective_duration`` [s].
     """
     frequency, s_ff, eta_f = _spectrum_inputs(frequency, force_spectrum, eta)
     pars, speed, _ = _media(c_p, c_s, rho, speed, switch_wavelengths)
@@ -948,14 +1073,25 @@ def wayside_map_reference(x, y, frequency, force_spectrum, *, speed, c_p, c_s, r
 # 1/3-octave bands
 # --------------------------------------------------------------------------
 def third_octave_bands(f_min, f_max):
-    """IEC 61260 base-10 1/3-octave bands fully inside [f_min, f_max].
+    r"""List the IEC 61260 base-10 1/3-octave bands fully inside [f_min, f_max].
+
+    Parameters
+    ----------
+    f_min : float
+        Lower limit [Hz].
+    f_max : float
+        Upper limit [Hz].
 
     Returns
     -------
-    nominal, exact, lower, upper : ndarray
-        Nominal mid-band labels [Hz], exact mid-band frequencies
-        :math:`f_m = 1000\\cdot 10^{n/10}` [Hz] and band edges
-        :math:`f_m 10^{\\mp 1/20}` [Hz].
+    nominal : numpy.ndarray
+        Nominal mid-band labels [Hz].
+    exact : numpy.ndarray
+        Exact mid-band frequencies :math:`f_m = 1000\cdot 10^{n/10}` [Hz].
+    lower : numpy.ndarray
+        Lower band edges :math:`f_m 10^{-1/20}` [Hz].
+    upper : numpy.ndarray
+        Upper band edges :math:`f_m 10^{+1/20}` [Hz].
     """
     f_min, f_max = float(positive("f_min", f_min)), float(positive("f_max", f_max))
     n = np.arange(np.floor(10 * np.log10(f_min / 1000.0)) - 1,
@@ -973,20 +1109,35 @@ def third_octave_bands(f_min, f_max):
 def band_spectra(receivers, frequency, force_spectrum, *, speed, c_p, c_s, rho, eta=0.0,
                  passage, n_positions=401, min_distance=CONTACT_RADIUS,
                  switch_wavelengths=None):
-    """1/3-octave band rms at named receivers, maximum over the passage.
+    r"""Compute the 1/3-octave band rms at named receivers, maximum over the passage.
 
     Parameters
     ----------
     receivers : dict
         ``name -> (x, y)`` receiver coordinates [m].
-    frequency, force_spectrum : array_like
-        As in :func:`wayside_map` [Hz], [N^2/Hz].
-    speed, c_p, c_s, rho, eta, min_distance, switch_wavelengths
-        As in :func:`wayside_map`.
-    passage : (float, float)
+    frequency : array_like
+        Strictly increasing frequencies, as in :func:`wayside_map` [Hz].
+    force_spectrum : array_like
+        One-sided contact-force PSD :term:`S_FF` on ``frequency`` [N^2/Hz].
+    speed : float
+        Vehicle speed :term:`V` [m/s].
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float
+        S-wave speed :term:`c_S` [m/s].
+    rho : float
+        Density :term:`rho` [kg/m^3].
+    eta : float, array_like or callable, optional
+        Low-strain loss factor eta(f), as in :func:`wayside_map` [-].
+    passage : tuple of float
         Start and end x of the passage [m].
-    n_positions : int
+    n_positions : int, optional
         Vehicle positions of the passage time series.
+    min_distance : float, optional
+        Distances below this are clamped to it [m].
+    switch_wavelengths : float, optional
+        Exact/Rayleigh-only switch distance (see :func:`hybrid_point_load`)
+        [Rayleigh wavelengths].
 
     Returns
     -------
@@ -994,7 +1145,7 @@ def band_spectra(receivers, frequency, force_spectrum, *, speed, c_p, c_s, rho, 
         ``nominal``, ``exact``, ``lower``, ``upper`` band frequencies [Hz], and for
         each receiver name a dict with ``displacement`` [m] and ``velocity``
         [m/s]: per band, the maximum over the passage of the band rms
-        :math:`\\sqrt{\\int_{band}|G|^2 S_{FF} df}` (quasi-static source). The band
+        :math:`\sqrt{\int_{band}|G|^2 S_{FF} df}` (quasi-static source). The band
         integral interpolates the cumulative trapezoidal integral at the edges.
     """
     frequency, s_ff, eta_f = _spectrum_inputs(frequency, force_spectrum, eta)
@@ -1025,16 +1176,16 @@ def band_spectra(receivers, frequency, force_spectrum, *, speed, c_p, c_s, rho, 
 # --------------------------------------------------------------------------
 def doppler_check(distance, frequency, force_spectrum, *, speed, c_p, c_s, rho, eta=0.0,
                   half_length=None, n_positions=801, switch_wavelengths=None):
-    """Quasi-static versus Doppler-shifted passage at a receiver ``distance`` from the path.
+    r"""Compare the quasi-static and the Doppler-shifted passage at a receiver ``distance`` from the path.
 
     The Doppler-shifted evaluation replaces, for a source at x_v on the path and
-    a receiver at (0, y) with :math:`\\cos\\theta = -x_v/r` (angle between the
+    a receiver at (0, y) with :math:`\cos\theta = -x_v/r` (angle between the
     velocity and the source-receiver direction, M = V/c_R),
 
     .. math::
-       |G(r,f)|^2 S_{FF}(f)\\,df \\;\\to\\;
-       \\frac{|G(r,f')|^2}{(1-M\\cos\\theta)^2} S_{FF}(f)\\,df,\\qquad
-       f' = \\frac{f}{1-M\\cos\\theta}
+       |G(r,f)|^2 S_{FF}(f)\,df \;\to\;
+       \frac{|G(r,f')|^2}{(1-M\cos\theta)^2} S_{FF}(f)\,df,\qquad
+       f' = \frac{f}{1-M\cos\theta}
 
     (stationary phase of the moving harmonic source with G ~ A(r,f) e^{-i k_R r};
     the velocity uses 2 pi f'). Retardation (the source position lag M r) only
@@ -1044,12 +1195,27 @@ def doppler_check(distance, frequency, force_spectrum, *, speed, c_p, c_s, rho, 
     ----------
     distance : float
         Receiver distance from the path y [m].
-    frequency, force_spectrum, speed, c_p, c_s, rho, eta, switch_wavelengths
-        As in :func:`wayside_map`.
+    frequency : array_like
+        Strictly increasing frequencies, as in :func:`wayside_map` [Hz].
+    force_spectrum : array_like
+        One-sided contact-force PSD :term:`S_FF` on ``frequency`` [N^2/Hz].
+    speed : float
+        Vehicle speed :term:`V` [m/s].
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float
+        S-wave speed :term:`c_S` [m/s].
+    rho : float
+        Density :term:`rho` [kg/m^3].
+    eta : float, array_like or callable, optional
+        Low-strain loss factor eta(f), as in :func:`wayside_map` [-].
     half_length : float, optional
-        Passage from -half_length to +half_length [m] (default 10 y).
-    n_positions : int
+        Passage from -half_length to +half_length (default 10 y) [m].
+    n_positions : int, optional
         Vehicle positions.
+    switch_wavelengths : float, optional
+        Exact/Rayleigh-only switch distance (see :func:`hybrid_point_load`)
+        [Rayleigh wavelengths].
 
     Returns
     -------

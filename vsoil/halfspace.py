@@ -94,7 +94,7 @@ def _radiating_sqrt(w):
 
 
 def rayleigh_function(zeta, kappa):
-    """Rayleigh function C(zeta) of eq (11) [-].
+    """Compute the Rayleigh function C(zeta) of eq (11).
 
     .. math::
        C(\\zeta) = (2\\zeta^2-\\kappa^2)^2
@@ -106,12 +106,12 @@ def rayleigh_function(zeta, kappa):
         Normalised horizontal wavenumber xi/k_P [-]; real (>= 0) or complex in the
         closed first quadrant.
     kappa : float
-        c_P/c_S > 1 [-].
+        Speed ratio kappa = c_P/c_S > 1 [-].
 
     Returns
     -------
-    complex ndarray
-        C(zeta) [-], with the radiating branches sqrt(zeta^2 - a^2) =
+    numpy.ndarray
+        C(zeta), complex [-], with the radiating branches sqrt(zeta^2 - a^2) =
         +i sqrt(a^2 - zeta^2) for real zeta < a (time factor e^{+i omega t}).
         Real and positive on 0 <= zeta < 1, complex on 1 < zeta < kappa, real on
         zeta > kappa, where it changes sign at the Rayleigh pole zeta_0.
@@ -123,7 +123,9 @@ def rayleigh_function(zeta, kappa):
 
 
 def rayleigh_function_derivative(zeta, kappa):
-    """dC/dzeta of eq (11) [-] (same branches as :func:`rayleigh_function`).
+    """Compute the derivative dC/dzeta of the Rayleigh function of eq (11).
+
+    Same branches as :func:`rayleigh_function`:
 
     .. math::
        C'(\\zeta) = 8\\zeta(2\\zeta^2-\\kappa^2) - 8\\zeta\\, S_1 S_2
@@ -131,6 +133,18 @@ def rayleigh_function_derivative(zeta, kappa):
        \\quad S_1=\\sqrt{\\zeta^2-1},\\ S_2=\\sqrt{\\zeta^2-\\kappa^2}.
 
     Singular at the branch points zeta = 1 and zeta = kappa.
+
+    Parameters
+    ----------
+    zeta : array_like
+        Normalised horizontal wavenumber xi/k_P, real or complex [-].
+    kappa : float
+        Speed ratio kappa = c_P/c_S > 1 [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        C'(zeta), complex [-].
     """
     z = np.asarray(zeta, dtype=complex)
     z2 = z * z
@@ -171,19 +185,19 @@ def _pole(kappa):
 
 
 def rayleigh_pole(kappa):
-    """Rayleigh pole zeta_0 = k_R/k_P = c_P/c_R, the real root of C(zeta) = 0, eq (11) [-].
+    """Compute the Rayleigh pole zeta_0 = k_R/k_P = c_P/c_R, the real root of C(zeta) = 0, eq (11).
 
     .. math:: \\zeta_0 = \\frac{\\kappa}{c_R/c_S} > \\kappa > 1
 
     Parameters
     ----------
     kappa : float
-        c_P/c_S > 1 [-] (any Poisson's ratio in (-1, 1/2)).
+        Speed ratio kappa = c_P/c_S > 1 [-] (any Poisson's ratio in (-1, 1/2)).
 
     Returns
     -------
     float
-        zeta_0 [-]; from :func:`vsoil.soil.rayleigh_speed_ratio`, Newton-polished
+        Pole zeta_0 [-]; from :func:`vsoil.soil.rayleigh_speed_ratio`, Newton-polished
         on C(zeta) itself.
     """
     return _pole(_check_kappa(kappa))[0]
@@ -205,7 +219,7 @@ def _validate_material(c_p, c_s, rho, radius):
 
 
 def receptance_prefactor(*, c_p, c_s, rho, radius):
-    """Prefactor of the receptance integral (corrected eq (10)) [m/N].
+    """Compute the prefactor of the receptance integral (corrected eq (10)).
 
     .. math:: A = \\frac{2 c_P^2}{\\pi\\,\\rho\\,c_S^4\\,r}
        = \\frac{2\\kappa^2}{\\pi G r},\\qquad \\alpha = -A\\,I(k_P r),
@@ -213,16 +227,48 @@ def receptance_prefactor(*, c_p, c_s, rho, radius):
     where I is the dimensionless integral of eq (10) (see :func:`receptance`).
     The paper prints 2 c_P^2/(rho c_S^4) [m^2/N]; the factor 1/(pi r) comes from the
     load normalisation (force P = p pi r^2) and the J_1 transform of the disk.
+
+    Parameters
+    ----------
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float
+        S-wave speed :term:`c_S` [m/s].
+    rho : float
+        Density :term:`rho` [kg/m^3].
+    radius : float
+        Contact radius :term:`r` [m].
+
+    Returns
+    -------
+    float
+        Prefactor A [m/N].
     """
     c_p, c_s, rho, radius = _validate_material(c_p, c_s, rho, radius)
     return 2.0 * c_p**2 / (np.pi * rho * c_s**4 * radius)
 
 
 def static_receptance(*, c_p, c_s, rho, radius):
-    """Static (omega -> 0) load-weighted compliance of a uniformly loaded disk [m/N].
+    """Compute the static (omega -> 0) load-weighted compliance of a uniformly loaded disk.
 
     .. math:: \\alpha_0 = \\frac{16(1-\\nu^2)}{3\\pi^2 E r} = \\frac{8(1-\\nu)}{3\\pi^2 G r},
        \\qquad E = 2(1+\\nu)\\rho c_S^2 .
+
+    Parameters
+    ----------
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float
+        S-wave speed :term:`c_S` [m/s].
+    rho : float
+        Density :term:`rho` [kg/m^3].
+    radius : float
+        Contact radius :term:`r` [m].
+
+    Returns
+    -------
+    float
+        Static receptance alpha_0 [m/N].
     """
     c_p, c_s, rho, radius = _validate_material(c_p, c_s, rho, radius)
     nu = float(poisson_ratio(c_p, c_s))
@@ -231,9 +277,25 @@ def static_receptance(*, c_p, c_s, rho, radius):
 
 
 def high_frequency_receptance(frequency, *, c_p, rho, radius):
-    """Plane-wave (k_P r >> 1) limit alpha -> 1/(i omega rho c_P pi r^2) [m/N].
+    """Compute the plane-wave (k_P r >> 1) limit of the receptance.
 
-    frequency [Hz] > 0; c_p [m/s]; rho [kg/m^3]; radius [m].
+    .. math:: \\alpha \\to \\frac{1}{i\\omega\\rho c_P \\pi r^2}
+
+    Parameters
+    ----------
+    frequency : float or array_like
+        Frequency f > 0 [Hz].
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+    rho : float
+        Density :term:`rho` [kg/m^3].
+    radius : float
+        Contact radius :term:`r` [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        High-frequency receptance, complex [m/N].
     """
     f = nonnegative("frequency", frequency)
     omega = 2.0 * np.pi * f
@@ -546,26 +608,29 @@ def _integral_contour(x, kappa, *, epsrel=1e-12):
 
 
 def receptance(frequency, *, c_p, c_s, rho, radius, method="fast"):
-    """Miller-Pursey receptance of a half-space under a uniform disk load, eqs (10)-(13) [m/N].
+    """Compute the Miller-Pursey receptance of a half-space under a uniform disk load, eqs (10)-(13).
 
     Parameters
     ----------
     frequency : float or array_like
         Frequency f >= 0 [Hz]; f = 0 returns the exact static limit.
-    c_p, c_s : float
-        P- and S-wave speeds [m/s], c_s < c_p (any Poisson's ratio in (-1, 1/2),
-        including nu = 0, c_p/c_s = sqrt 2).
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float
+        S-wave speed :term:`c_S`, c_s < c_p (any Poisson's ratio in (-1, 1/2),
+        including nu = 0, c_p/c_s = sqrt 2) [m/s].
     rho : float
-        Density [kg/m^3].
+        Density :term:`rho` [kg/m^3].
     radius : float
-        Contact-disk radius r [m].
-    method : {"fast", "contour"}
+        Contact-disk radius :term:`r` [m].
+    method : {"fast", "contour"}, optional
         Evaluation method (see module docstring). ``"fast"`` is vectorised;
         ``"contour"`` loops over frequency with adaptive quadrature.
 
     Returns
     -------
-    complex128 ndarray, shape of ``frequency``
+    numpy.ndarray
+        Receptance :term:`alpha`, complex128 with the shape of ``frequency``,
         alpha = (1/P^2) int u_z p dA [m/N]: the displacement weighted by the
         uniform load p = P/(pi r^2) (J_1^2 kernel). Im alpha <= 0 (passive,
         e^{+i omega t}).
@@ -612,22 +677,28 @@ def receptance(frequency, *, c_p, c_s, rho, radius, method="fast"):
 
 
 def soil_stiffness(alpha, eta):
-    """Soil dynamic stiffness with the compaction loss factor, eq (14) [N/m].
+    """Compute the soil dynamic stiffness with the compaction loss factor, eq (14).
 
     .. math:: K_{soil} = \\frac{1 + i\\eta}{\\alpha}
 
     Parameters
     ----------
-    alpha : complex array_like
-        Half-space receptance [m/N] (e.g. from :func:`receptance`); its inverse
+    alpha : array_like
+        Half-space receptance :term:`alpha`, complex [m/N] (e.g. from :func:`receptance`); its inverse
         already carries the radiation damping (Im(1/alpha) > 0).
     eta : float or array_like
-        Loss factor of the soil (compaction damping) [-], >= 0.
+        Loss factor of the soil :term:`eta` (compaction damping), >= 0 [-].
 
     Returns
     -------
-    complex ndarray
-        K_soil [N/m], broadcast of alpha and eta.
+    numpy.ndarray
+        Soil dynamic stiffness :term:`K_soil`, complex, broadcast of alpha and
+        eta [N/m].
+
+    Raises
+    ------
+    ValueError
+        If eta is negative or not finite, or alpha is zero or not finite.
     """
     alpha = np.asarray(alpha, dtype=complex)
     eta = np.asarray(eta, dtype=float)
@@ -694,21 +765,23 @@ def _band_powers(x, kappa, *, epsrel=1e-12):
 
 
 def power_partition(k_p_r, *, c_p, c_s):
-    """Fractions of the radiated power carried by P, S and Rayleigh waves [-].
+    """Compute the fractions of the radiated power carried by P, S and Rayleigh waves.
 
     Parameters
     ----------
     k_p_r : float or array_like
         Dimensionless frequency k_P r = omega r / c_P >= 0 [-]; 0 gives the
         point-source limit of Miller & Pursey (1955) [2]_.
-    c_p, c_s : float
-        P- and S-wave speeds [m/s].
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float
+        S-wave speed :term:`c_S` [m/s].
 
     Returns
     -------
     dict
-        ``{"P": ..., "S": ..., "R": ...}`` with P + S + R = 1 (floats for scalar
-        input, arrays otherwise).
+        ``{"P": ..., "S": ..., "R": ...}`` power fractions [-] with P + S + R = 1
+        (floats for scalar input, arrays otherwise).
 
     Notes
     -----
@@ -751,14 +824,20 @@ def power_partition(k_p_r, *, c_p, c_s):
 
 
 def radiated_power(frequency, *, c_p, c_s, rho, radius):
-    """Time-averaged power radiated per unit squared force amplitude, by wave type [W/N^2].
+    """Compute the time-averaged power radiated per unit squared force amplitude, by wave type.
 
     Parameters
     ----------
     frequency : float or array_like
-        f >= 0 [Hz].
-    c_p, c_s, rho, radius : float
-        [m/s], [m/s], [kg/m^3], [m].
+        Frequency f >= 0 [Hz].
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float
+        S-wave speed :term:`c_S` [m/s].
+    rho : float
+        Density :term:`rho` [kg/m^3].
+    radius : float
+        Contact radius :term:`r` [m].
 
     Returns
     -------

@@ -26,11 +26,23 @@ from . import halfspace, roughness
 
 
 def system_stiffness(K_soil, K_veh):
-    """Series dynamic stiffness of soil and vehicle, eq (24) [N/m].
+    r"""Compute the series dynamic stiffness of soil and vehicle, eq (24).
 
-    .. math:: K_{sys} = \\frac{K_{soil} K_{veh}}{K_{soil} + K_{veh}}
+    .. math:: K_{sys} = \frac{K_{soil} K_{veh}}{K_{soil} + K_{veh}}
 
     ``K_soil = inf`` (rigid ground) gives K_veh exactly.
+
+    Parameters
+    ----------
+    K_soil : array_like
+        Soil dynamic stiffness :term:`K_soil`, complex [N/m].
+    K_veh : array_like
+        Vehicle dynamic stiffness :term:`K_veh`, complex [N/m].
+
+    Returns
+    -------
+    numpy.ndarray
+        System dynamic stiffness :term:`K_sys`, complex [N/m].
     """
     K_soil = np.asarray(K_soil, complex)
     K_veh = np.asarray(K_veh, complex)
@@ -40,10 +52,28 @@ def system_stiffness(K_soil, K_veh):
 
 
 def contact_response(K_soil, K_veh, Y):
-    """Contact force and the two displacements that share the roughness, eqs (25b)-(27b).
+    """Compute the contact force and the two displacements that share the roughness, eqs (25b)-(27b).
 
-    Returns ``(F, Y_soil, Y_veh)`` with F = K_sys Y [N], Y_soil = F/K_soil,
-    Y_veh = F/K_veh [m]; by construction Y_soil + Y_veh = Y.
+    F = K_sys Y, Y_soil = F/K_soil and Y_veh = F/K_veh; by construction
+    Y_soil + Y_veh = Y.
+
+    Parameters
+    ----------
+    K_soil : array_like
+        Soil dynamic stiffness :term:`K_soil`, complex [N/m].
+    K_veh : array_like
+        Vehicle dynamic stiffness :term:`K_veh`, complex [N/m].
+    Y : array_like
+        Roughness band amplitude :term:`Y` [m].
+
+    Returns
+    -------
+    F : numpy.ndarray
+        Contact-force amplitude :term:`F`, complex [N].
+    Y_soil : numpy.ndarray
+        Soil displacement :term:`Y_soil`, complex [m].
+    Y_veh : numpy.ndarray
+        Tyre-base displacement Y_veh, complex [m].
     """
     K_sys = system_stiffness(K_soil, K_veh)
     F = K_sys * Y
@@ -51,20 +81,71 @@ def contact_response(K_soil, K_veh, Y):
 
 
 def compaction_ratio(eps_c, eps_e):
-    """Compaction per cycle over elastic displacement, eq (31b): eps_c/eps_e = pi eta [-]."""
+    """Compute the compaction per cycle over the elastic displacement, eq (31b).
+
+    By eqs (7) and (9), eps_c/eps_e = pi eta.
+
+    Parameters
+    ----------
+    eps_c : float or array_like
+        Compaction strain per Proctor blow :term:`eps_c` [-].
+    eps_e : float or array_like
+        Elastic strain per Proctor blow :term:`eps_e` [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Ratio Y_c/Y_soil [-].
+    """
     return np.asarray(eps_c, float) / np.asarray(eps_e, float)
 
 
 def passage_cycles(frequency, *, radius, speed):
-    """Load cycles received under the contact patch, eq (32): f 2r / V [-]."""
+    """Count the load cycles a surface point receives under the contact patch, eq (32).
+
+    The count is f 2r / V.
+
+    Parameters
+    ----------
+    frequency : array_like
+        Frequency f [Hz].
+    radius : float
+        Contact radius :term:`r` [m].
+    speed : float
+        Vehicle speed :term:`V` [m/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        Number of cycles per passage, z/Y_c [-].
+    """
     return np.asarray(frequency, float) * 2.0 * radius / speed
 
 
 def band_mean_square(frequency, psd, band):
-    """Integral of a one-sided PSD over ``band = (f_lo, f_hi)`` [unit^2].
+    """Integrate a one-sided PSD over a frequency band.
 
     Trapezoid rule on the grid points inside the band, with the band edges added
     by log-log interpolation of the PSD. The grid must cover the band.
+
+    Parameters
+    ----------
+    frequency : array_like
+        Increasing frequency grid [Hz].
+    psd : array_like
+        One-sided PSD on that grid [X^2/Hz for a quantity X].
+    band : tuple of float
+        ``(f_lo, f_hi)``, the band of the integral [Hz].
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Mean square of X in the band [X^2].
+
+    Raises
+    ------
+    ValueError
+        If the band is empty or not inside the grid.
     """
     f = np.asarray(frequency, float)
     psd = np.asarray(psd, float)
@@ -85,18 +166,20 @@ def band_mean_square(frequency, psd, band):
 class InputSpectrum:
     """The roughness input at the contact on a frequency grid (eqs 22-23, 34-35).
 
-    Attributes
+    Parameters
     ----------
     frequency : numpy.ndarray
-        Frequency grid [Hz].
+        Frequency grid f [Hz].
     omega : numpy.ndarray
-        Angular frequency 2 pi f [rad/s].
+        Angular frequency 2 pi f :term:`omega` [rad/s].
     delta_f : numpy.ndarray
-        Band width of each grid point [Hz] (:func:`vsoil.roughness.log_bin_widths`).
+        Band width of each grid point :term:`Delta f`
+        (:func:`vsoil.roughness.log_bin_widths`) [Hz].
     S_YY : numpy.ndarray
-        One-sided roughness displacement PSD per Hz [m^2/Hz] (eq 22 with eqs 34-35).
+        One-sided roughness displacement PSD :term:`S_YY` per Hz (eq 22 with eqs
+        34-35) [m^2/Hz].
     Y : numpy.ndarray
-        Band amplitude sqrt(2 delta_f S_YY) [m] (eq 23).
+        Band amplitude sqrt(2 delta_f S_YY), eq (23), :term:`Y` [m].
     """
 
     frequency: np.ndarray
@@ -107,16 +190,16 @@ class InputSpectrum:
 
 
 def input_spectrum(frequency, *, speed, radius, roughness_params):
-    """The roughness input of the linear and non-linear solves on ``frequency`` [Hz].
+    """Compute the roughness input of the linear and non-linear solves on a frequency grid.
 
     Parameters
     ----------
     frequency : array_like
         Strictly increasing positive frequencies [Hz].
     speed : float
-        Vehicle speed V_veh [m/s].
+        Vehicle speed :term:`V` [m/s].
     radius : float
-        Contact radius r [m] (the contact filter of eq 35).
+        Contact radius :term:`r`, which sets the contact filter of eq (35) [m].
     roughness_params : mapping
         ``c_sp`` [m^2/(cycle/m)], ``n`` [-], ``contact_filter`` and ``n_filtered`` [-]
         (eqs 34-35).
@@ -124,6 +207,7 @@ def input_spectrum(frequency, *, speed, radius, roughness_params):
     Returns
     -------
     InputSpectrum
+        Grid, band widths, roughness PSD and band amplitudes.
     """
     f = np.asarray(frequency, float)
     delta_f = roughness.log_bin_widths(f)
@@ -134,13 +218,58 @@ def input_spectrum(frequency, *, speed, radius, roughness_params):
 
 @dataclass(frozen=True)
 class Solution:
-    """Arrays shared by the linear and non-linear solves over ``frequency`` [Hz] (SI units).
+    """Arrays shared by the linear and non-linear solves over ``frequency`` (SI units).
 
     Complex band amplitudes (``Y``, ``F``, ``Y_*``, ``z``) are transfer function x Y
-    [m or N]; PSDs (``S_*``) are one-sided per Hz; stiffnesses ``K_*`` [N/m];
-    ``alpha`` is the elastic half-space receptance [m/N]; ``z_rms_df`` and
-    ``z_rms_domega`` [m] the rms sinkage of eq (33) in the per-Hz and literal
-    readings over ``sinkage_band`` (f_lo, f_hi) [Hz].
+    for the grid's own band widths ``delta_f`` (eq 23); PSDs (``S_*``) are one-sided
+    per Hz.
+
+    Parameters
+    ----------
+    frequency : numpy.ndarray
+        Frequency grid f [Hz].
+    delta_f : numpy.ndarray
+        Band width of each grid point :term:`Delta f` [Hz].
+    S_YY : numpy.ndarray
+        Roughness PSD :term:`S_YY` [m^2/Hz].
+    Y : numpy.ndarray
+        Roughness band amplitude :term:`Y` [m].
+    alpha : numpy.ndarray
+        Elastic half-space receptance :term:`alpha`, complex [m/N].
+    K_soil : numpy.ndarray
+        Soil dynamic stiffness :term:`K_soil`, eq (14) or (46), complex [N/m].
+    K_veh : numpy.ndarray
+        Vehicle dynamic stiffness :term:`K_veh`, complex [N/m].
+    K_sys : numpy.ndarray
+        System dynamic stiffness :term:`K_sys`, eq (24), complex [N/m].
+    F : numpy.ndarray
+        Contact-force amplitude :term:`F`, complex [N].
+    Y_soil : numpy.ndarray
+        Soil displacement :term:`Y_soil`, complex [m].
+    Y_veh : numpy.ndarray
+        Tyre-base displacement, complex [m].
+    Y_unsprung : numpy.ndarray
+        Unsprung-mass displacement Y_U, complex [m].
+    Y_sprung : numpy.ndarray
+        Sprung-mass displacement Y_S, complex [m].
+    Y_c : numpy.ndarray
+        Compaction per cycle :term:`Y_c` (eq 31b in the linear model,
+        F/(i omega C_eq) in the non-linear one), complex [m].
+    z : numpy.ndarray
+        Sinkage per passage :term:`z`, eq (32), complex [m].
+    Y_sprung_rigid : numpy.ndarray
+        Sprung-mass displacement on rigid ground (Y_veh = Y), complex [m].
+    Y_unsprung_rigid : numpy.ndarray
+        Unsprung-mass displacement on rigid ground (Y_veh = Y), complex [m].
+    S_zz : numpy.ndarray
+        Sinkage PSD [m^2/Hz].
+    z_rms_df : float
+        RMS sinkage :term:`z_rms` from the integral over df (reading b of eq 33) [m].
+    z_rms_domega : float
+        RMS sinkage from the literal integral over d omega of the per-Hz PSD
+        (reading a of eq 33), sqrt(2 pi) times ``z_rms_df`` [m].
+    sinkage_band : tuple
+        ``(f_lo, f_hi)`` of the z_rms integral [Hz].
     """
 
     frequency: np.ndarray
@@ -166,46 +295,106 @@ class Solution:
     sinkage_band: tuple
 
     def psd(self, amplitude):
-        """One-sided PSD per Hz of a band amplitude of this solution [unit^2/Hz].
+        """Compute the one-sided PSD per Hz of a band amplitude of this solution.
 
         Parameters
         ----------
-        amplitude : numpy.ndarray
-            Complex band amplitude on this solution's grid [unit].
+        amplitude : array_like
+            Band amplitude on ``frequency``, e.g. ``F`` [X, the quantity's unit].
 
         Returns
         -------
         numpy.ndarray
-            |amplitude|^2 / (2 delta_f) [unit^2/Hz].
+            PSD |amplitude|^2 / (2 delta_f) [X^2/Hz].
         """
         return np.abs(amplitude) ** 2 / (2.0 * self.delta_f)
 
 
 @dataclass(frozen=True)
 class LinearSolution(Solution):
-    """The linear solve (eqs 10-33): :class:`Solution` and the compaction ratio eps_c/eps_e [-]."""
+    """Arrays of the linear solve (eqs 10-33): :class:`Solution` and the compaction ratio.
+
+    Parameters
+    ----------
+    frequency : numpy.ndarray
+        Frequency grid f [Hz].
+    delta_f : numpy.ndarray
+        Band width of each grid point :term:`Delta f` [Hz].
+    S_YY : numpy.ndarray
+        Roughness PSD :term:`S_YY` [m^2/Hz].
+    Y : numpy.ndarray
+        Roughness band amplitude :term:`Y` [m].
+    alpha : numpy.ndarray
+        Elastic half-space receptance :term:`alpha`, complex [m/N].
+    K_soil : numpy.ndarray
+        Soil dynamic stiffness :term:`K_soil`, eq (14) or (46), complex [N/m].
+    K_veh : numpy.ndarray
+        Vehicle dynamic stiffness :term:`K_veh`, complex [N/m].
+    K_sys : numpy.ndarray
+        System dynamic stiffness :term:`K_sys`, eq (24), complex [N/m].
+    F : numpy.ndarray
+        Contact-force amplitude :term:`F`, complex [N].
+    Y_soil : numpy.ndarray
+        Soil displacement :term:`Y_soil`, complex [m].
+    Y_veh : numpy.ndarray
+        Tyre-base displacement, complex [m].
+    Y_unsprung : numpy.ndarray
+        Unsprung-mass displacement Y_U, complex [m].
+    Y_sprung : numpy.ndarray
+        Sprung-mass displacement Y_S, complex [m].
+    Y_c : numpy.ndarray
+        Compaction per cycle :term:`Y_c` (eq 31b in the linear model,
+        F/(i omega C_eq) in the non-linear one), complex [m].
+    z : numpy.ndarray
+        Sinkage per passage :term:`z`, eq (32), complex [m].
+    Y_sprung_rigid : numpy.ndarray
+        Sprung-mass displacement on rigid ground (Y_veh = Y), complex [m].
+    Y_unsprung_rigid : numpy.ndarray
+        Unsprung-mass displacement on rigid ground (Y_veh = Y), complex [m].
+    S_zz : numpy.ndarray
+        Sinkage PSD [m^2/Hz].
+    z_rms_df : float
+        RMS sinkage :term:`z_rms` from the integral over df (reading b of eq 33) [m].
+    z_rms_domega : float
+        RMS sinkage from the literal integral over d omega of the per-Hz PSD
+        (reading a of eq 33), sqrt(2 pi) times ``z_rms_df`` [m].
+    sinkage_band : tuple
+        ``(f_lo, f_hi)`` of the z_rms integral [Hz].
+    compaction_ratio : float
+        Y_c/Y_soil = eps_c/eps_e, eq (31b) [-].
+    """
 
     compaction_ratio: float
 
 
 def solve(frequency, *, soil, vehicle, radius, speed, roughness_params, sinkage_band,
           receptance_method="fast"):
-    """Linear vehicle-soil solve over ``frequency`` [Hz], eqs (10)-(33).
+    """Solve the linear vehicle-soil problem over a frequency grid, eqs (10)-(33).
 
     Parameters
     ----------
-    frequency : strictly increasing positive 1-D array [Hz]
-    soil : :class:`vsoil.soil.SoilProperties`
-    vehicle : :class:`vsoil.vehicle.Vehicle`
-    radius : contact radius r [m]; speed : V_veh [m/s]
-    roughness_params : mapping with ``c_sp`` [m^2/(cycle/m)], ``n`` [-],
-        ``contact_filter`` and ``n_filtered`` (eqs 34-35)
-    sinkage_band : (f_lo, f_hi) of the z_rms integral [Hz]
-    receptance_method : passed to :func:`vsoil.halfspace.receptance`
+    frequency : array_like
+        Strictly increasing positive 1-D grid f [Hz].
+    soil : vsoil.soil.SoilProperties
+        Derived soil properties.
+    vehicle : vsoil.vehicle.Vehicle
+        Vehicle model.
+    radius : float
+        Contact radius :term:`r` [m].
+    speed : float
+        Vehicle speed :term:`V` [m/s].
+    roughness_params : mapping
+        ``c_sp`` [m^2/(cycle/m)], ``n`` [-], ``contact_filter`` and ``n_filtered``
+        (eqs 34-35), passed to :func:`vsoil.roughness.temporal_psd`.
+    sinkage_band : tuple of float
+        ``(f_lo, f_hi)`` of the z_rms integral [Hz].
+    receptance_method : str, optional
+        Passed to :func:`vsoil.halfspace.receptance`.
 
     Returns
     -------
     LinearSolution
+        All spectra of the solve.
     """
     inp = input_spectrum(frequency, speed=speed, radius=radius, roughness_params=roughness_params)
     f, omega, delta_f, S_YY, Y = inp.frequency, inp.omega, inp.delta_f, inp.S_YY, inp.Y

@@ -121,7 +121,7 @@ class NonConvergenceError(RuntimeError):
 
 
 class NonConvergenceWarning(UserWarning):
-    """Issued when non-converged frequencies are returned flagged (``on_failure='flag'``)."""
+    """Warn that non-converged frequencies are returned flagged (``on_failure='flag'``)."""
 
 
 # ---------------------------------------------------------------------------
@@ -141,7 +141,7 @@ def _check_phi(phi):
 
 
 def angular_factor(m, phi="exact"):
-    r"""Angular factor of eq (42) [-].
+    r"""Compute the angular factor of eq (42).
 
     .. math::
        \phi(m) = \int_0^{\pi/2}\cos^{2+m}\theta\,\sin\theta\,d\theta = \frac{1}{3+m}
@@ -150,28 +150,43 @@ def angular_factor(m, phi="exact"):
     Parameters
     ----------
     m : float or array_like
-        Rheological exponent [-].
-    phi : {"exact", "approx"}
+        Rheological exponent :term:`m` [-].
+    phi : {"exact", "approx"}, optional
         ``"exact"`` (default) or the paper's linear interpolation.
+
+    Returns
+    -------
+    numpy.ndarray
+        Angular factor phi(m) [-].
     """
     m = np.asarray(m, float)
     return 1.0 / (3.0 + m) if _check_phi(phi) == "exact" else 1.0 / 3.0 - m / 12.0
 
 
 def angular_factor_error(m):
-    r"""Relative error of the paper's :math:`1/3-m/12` against :math:`1/(3+m)` [-] (P48).
+    r"""Compute the relative error of the paper's 1/3 - m/12 against 1/(3+m) (P48).
 
     .. math:: \frac{(1/3-m/12)-1/(3+m)}{1/(3+m)} = \frac{m(1-m)}{12}
 
     Non-negative on [0, 1] (the approximation over-estimates), zero at the end
     points, maximum 1/48 = 2.083 % at m = 1/2.
+
+    Parameters
+    ----------
+    m : float or array_like
+        Rheological exponent :term:`m` [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Relative error [-].
     """
     m = np.asarray(m, float)
     return angular_factor(m, "approx") * (3.0 + m) - 1.0
 
 
 def dissipation_density(sigma, omega, *, a, B, m):
-    r"""Period-averaged dissipated power per unit volume, leading term, eq (39) [W/m^3].
+    r"""Compute the period-averaged dissipated power per unit volume, leading term, eq (39).
 
     .. math:: \bar W = \tfrac12\,aB\,\sigma^{2+m}\omega^m\cos\frac{m\pi}{2}
 
@@ -184,9 +199,18 @@ def dissipation_density(sigma, omega, *, a, B, m):
     sigma : array_like
         Stress amplitude :math:`|\sigma|` [Pa].
     omega : array_like
-        Circular frequency [rad/s].
-    a, B, m : float
-        Rheological parameters, a [1/Pa], B [s^-1 (Pa/s)^-m], m [-].
+        Circular frequency :term:`omega` [rad/s].
+    a : float
+        Rheological parameter :term:`a` of eq (36) [1/Pa].
+    B : float
+        Rheological parameter :term:`B` of eq (36) [s^-1 (Pa/s)^-m].
+    m : float
+        Rheological exponent :term:`m` of eq (36), in [0, 1] [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Dissipated power density [W/m^3].
     """
     a, B, m = rheology_parameters(a, B, m)
     sigma = np.abs(np.asarray(sigma, float))
@@ -194,7 +218,7 @@ def dissipation_density(sigma, omega, *, a, B, m):
 
 
 def literal_dissipation_density(sigma, omega, *, a, B, m, leading_only=False, terms=30):
-    r"""Exact time average of :math:`\sigma v` for the literal law (36) [W/m^3].
+    r"""Compute the exact time average of sigma v for the literal law (36).
 
     The literal law :math:`v = B|\dot\sigma|^m\sinh(a\sigma)` with a real harmonic
     stress :math:`\sigma(t)=\sigma_0\cos\omega t` (no phasor). Expanding the sinh,
@@ -214,13 +238,22 @@ def literal_dissipation_density(sigma, omega, *, a, B, m, leading_only=False, te
     sigma : array_like
         Stress amplitude :math:`\sigma_0` [Pa].
     omega : array_like
-        Circular frequency [rad/s].
-    a, B, m : float
-        Rheological parameters (units as in :func:`dissipation_density`).
-    leading_only : bool
+        Circular frequency :term:`omega` [rad/s].
+    a : float
+        Rheological parameter :term:`a` of eq (36) [1/Pa].
+    B : float
+        Rheological parameter :term:`B` of eq (36) [s^-1 (Pa/s)^-m].
+    m : float
+        Rheological exponent :term:`m` of eq (36), in [0, 1] [-].
+    leading_only : bool, optional
         Keep only the first term of the sinh series.
-    terms : int
+    terms : int, optional
         Number of series terms (the series converges like that of sinh).
+
+    Returns
+    -------
+    numpy.ndarray
+        Time-averaged dissipated power density [W/m^3].
     """
     a, B, m = rheology_parameters(a, B, m)
     s0 = np.abs(np.asarray(sigma, float))
@@ -233,7 +266,7 @@ def literal_dissipation_density(sigma, omega, *, a, B, m, leading_only=False, te
 
 
 def geometry_factor(m, radius, phi="exact", *, split=False):
-    r"""Volume integral of :math:`(\sigma/|F|)^{2+m}` under the contact, eqs (40)-(43) [m^(-1-2m)].
+    r"""Compute the volume integral of (sigma/|F|)^(2+m) under the contact, eqs (40)-(43).
 
     .. math::
        G(m,r) = \underbrace{\frac{3^{2+m}\,\phi(m)}{(2\pi)^{1+m}(1+2m)\,r^{1+2m}}}_{R>r,\ (41)}
@@ -243,7 +276,26 @@ def geometry_factor(m, radius, phi="exact", *, split=False):
     Outside, the radial Boussinesq field :math:`\sigma = 3F\cos\theta/(2\pi R^2)`
     (eq 40); inside, the mean contact pressure :math:`p=|F|/(\pi r^2)`.
 
-    ``split=True`` returns the two parts ``(outer, inner)``.
+    Parameters
+    ----------
+    m : float
+        Rheological exponent :term:`m` [-].
+    radius : float
+        Contact radius :term:`r` [m].
+    phi : {"exact", "approx"}, optional
+        Reading of the angular factor, eq (42).
+    split : bool, optional
+        Return the two parts ``(outer, inner)`` instead of their sum.
+
+    Returns
+    -------
+    float or tuple of float
+        G(m, r), or its parts R > r and R <= r [m^(-1-2m)].
+
+    Raises
+    ------
+    ValueError
+        If ``radius`` is not > 0.
     """
     m = float(m)
     r = float(radius)
@@ -256,7 +308,7 @@ def geometry_factor(m, radius, phi="exact", *, split=False):
 
 
 def total_dissipation(force, omega, *, a, B, m, radius, phi="exact"):
-    r"""Time-averaged power dissipated by compaction in the half-space, eq (44) [W].
+    r"""Compute the time-averaged power dissipated by compaction in the half-space, eq (44).
 
     .. math::
        \bar W = \bar W_{R>r} + \bar W_{R\le r}
@@ -265,15 +317,24 @@ def total_dissipation(force, omega, *, a, B, m, radius, phi="exact"):
     Parameters
     ----------
     force : array_like
-        Contact force amplitude |F| [N] (complex values: the modulus is used).
+        Contact force amplitude :term:`F` (complex values: the modulus is used) [N].
     omega : array_like
-        Circular frequency [rad/s].
-    a, B, m : float
-        Rheological parameters (see module doc for units).
+        Circular frequency :term:`omega` [rad/s].
+    a : float
+        Rheological parameter :term:`a` of eq (36) [1/Pa].
+    B : float
+        Rheological parameter :term:`B` of eq (36) [s^-1 (Pa/s)^-m].
+    m : float
+        Rheological exponent :term:`m` of eq (36), in [0, 1] [-].
     radius : float
-        Contact radius r [m].
-    phi : {"exact", "approx"}
-        Angular factor reading (eq 42).
+        Contact radius :term:`r` [m].
+    phi : {"exact", "approx"}, optional
+        Reading of the angular factor, eq (42).
+
+    Returns
+    -------
+    numpy.ndarray
+        Dissipated power W-bar [W].
     """
     a, B, m = rheology_parameters(a, B, m)
     G = geometry_factor(m, radius, phi)
@@ -288,14 +349,36 @@ def _beta(omega, *, a, B, m, radius, phi):
 
 
 def equivalent_damping(force, omega, *, a, B, m, radius, phi="exact"):
-    r"""Equivalent linear damping coefficient of compaction, eq (45) [N s/m].
+    r"""Compute the equivalent linear damping coefficient of compaction, eq (45).
 
     .. math::
        C_{eq} = \frac{|F|^2}{2\bar W}
        = \frac{1}{aB\cos(m\pi/2)\,G(m,r)}\;|F|^{-m}\,\omega^{-m}
 
     Infinite (no compaction damping) at |F| = 0 for m > 0, and at m = 1 where
-    cos(m pi/2) = 0. Parameters as in :func:`total_dissipation`.
+    cos(m pi/2) = 0.
+
+    Parameters
+    ----------
+    force : array_like
+        Contact force amplitude :term:`F` (the modulus is used) [N].
+    omega : array_like
+        Circular frequency :term:`omega` [rad/s].
+    a : float
+        Rheological parameter :term:`a` of eq (36) [1/Pa].
+    B : float
+        Rheological parameter :term:`B` of eq (36) [s^-1 (Pa/s)^-m].
+    m : float
+        Rheological exponent :term:`m` of eq (36), in [0, 1] [-].
+    radius : float
+        Contact radius :term:`r` [m].
+    phi : {"exact", "approx"}, optional
+        Reading of the angular factor, eq (42).
+
+    Returns
+    -------
+    numpy.ndarray
+        Equivalent damping coefficient :term:`C_eq` [N s/m].
     """
     a, B, m = rheology_parameters(a, B, m)
     denom = (a * B * np.cos(m * np.pi / 2.0) * geometry_factor(m, radius, phi)
@@ -305,12 +388,33 @@ def equivalent_damping(force, omega, *, a, B, m, radius, phi="exact"):
 
 
 def dashpot_receptance(force, omega, *, a, B, m, radius, phi="exact"):
-    r"""Receptance of the compaction dashpot :math:`1/(i\omega C_{eq})` [m/N].
+    r"""Compute the receptance 1/(i omega C_eq) of the compaction dashpot.
 
     .. math:: \frac{1}{i\omega C_{eq}} = -i\,aB\cos\frac{m\pi}{2}\,G(m,r)\,\omega^{m-1}|F|^m
 
-    Finite everywhere (0 where C_eq is infinite). Parameters as in
-    :func:`total_dissipation`.
+    Finite everywhere (0 where C_eq is infinite).
+
+    Parameters
+    ----------
+    force : array_like
+        Contact force amplitude :term:`F` (the modulus is used) [N].
+    omega : array_like
+        Circular frequency :term:`omega` [rad/s].
+    a : float
+        Rheological parameter :term:`a` of eq (36) [1/Pa].
+    B : float
+        Rheological parameter :term:`B` of eq (36) [s^-1 (Pa/s)^-m].
+    m : float
+        Rheological exponent :term:`m` of eq (36), in [0, 1] [-].
+    radius : float
+        Contact radius :term:`r` [m].
+    phi : {"exact", "approx"}, optional
+        Reading of the angular factor, eq (42).
+
+    Returns
+    -------
+    numpy.ndarray
+        Dashpot receptance, complex [m/N].
     """
     a, B, m = rheology_parameters(a, B, m)
     beta = _beta(omega, a=a, B=B, m=m, radius=radius, phi=phi)
@@ -318,26 +422,54 @@ def dashpot_receptance(force, omega, *, a, B, m, radius, phi="exact"):
 
 
 def soil_stiffness(alpha_hs, force, omega, *, a, B, m, radius, phi="exact"):
-    r"""Non-linear soil dynamic stiffness, eq (46) [N/m].
+    r"""Compute the non-linear soil dynamic stiffness, eq (46).
 
     .. math:: K_{soil} = \left[\alpha_{hs} + \frac{1}{i\omega C_{eq}(|F|,\omega)}\right]^{-1}
 
     Parameters
     ----------
-    alpha_hs : complex array_like
-        Loss-less half-space receptance [m/N] (:func:`vsoil.halfspace.receptance`).
-    force, omega, a, B, m, radius, phi
-        As in :func:`total_dissipation`.
+    alpha_hs : array_like
+        Loss-less half-space receptance :term:`alpha`, complex
+        (:func:`vsoil.halfspace.receptance`) [m/N].
+    force : array_like
+        Contact force amplitude :term:`F` at which C_eq is evaluated [N].
+    omega : array_like
+        Circular frequency :term:`omega` [rad/s].
+    a : float
+        Rheological parameter :term:`a` of eq (36) [1/Pa].
+    B : float
+        Rheological parameter :term:`B` of eq (36) [s^-1 (Pa/s)^-m].
+    m : float
+        Rheological exponent :term:`m` of eq (36), in [0, 1] [-].
+    radius : float
+        Contact radius :term:`r` [m].
+    phi : {"exact", "approx"}, optional
+        Reading of the angular factor, eq (42).
+
+    Returns
+    -------
+    numpy.ndarray
+        Soil dynamic stiffness :term:`K_soil`, complex [N/m].
     """
     d = dashpot_receptance(force, omega, a=a, B=B, m=m, radius=radius, phi=phi)
     return 1.0 / (np.asarray(alpha_hs, complex) + d)
 
 
 def loss_factor(K):
-    r"""Loss factor of a dynamic stiffness, :math:`\operatorname{Im}K/\operatorname{Re}K` [-].
+    """Compute the loss factor Im K / Re K of a dynamic stiffness.
 
     Applied to the non-linear :math:`K_{soil}` this is ``eta_equivalent``: the total
     loss factor (compaction and radiation) of the soil under the tyre.
+
+    Parameters
+    ----------
+    K : array_like
+        Dynamic stiffness, complex [N/m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Loss factor [-].
     """
     K = np.asarray(K, complex)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -345,7 +477,7 @@ def loss_factor(K):
 
 
 def compaction_loss_factor(K_soil, alpha_hs):
-    r"""Loss factor of :math:`K_{soil}` relative to the elastic half-space [-].
+    r"""Compute the loss factor of K_soil relative to the elastic half-space.
 
     .. math:: \eta_c = \frac{\operatorname{Im}(\alpha_{hs}K_{soil})}{\operatorname{Re}(\alpha_{hs}K_{soil})}
 
@@ -353,16 +485,40 @@ def compaction_loss_factor(K_soil, alpha_hs):
     exactly the paper's :math:`\eta` (2.25 for the clay): the like-for-like
     comparison of P6. For the series dashpot at low frequency
     (:math:`\alpha_{hs}\approx` real) it is :math:`\eta_c \approx 1/(\omega C_{eq}\alpha_{hs})`.
+
+    Parameters
+    ----------
+    K_soil : array_like
+        Soil dynamic stiffness :term:`K_soil`, complex [N/m].
+    alpha_hs : array_like
+        Loss-less half-space receptance :term:`alpha`, complex [m/N].
+
+    Returns
+    -------
+    numpy.ndarray
+        Compaction loss factor eta_c [-].
     """
     return loss_factor(np.asarray(alpha_hs, complex) * np.asarray(K_soil, complex))
 
 
 def peak_stress(force, radius):
-    r"""Largest stress amplitude of the eq (40)/(43) field [Pa].
+    r"""Compute the largest stress amplitude of the eq (40)/(43) field.
 
     :math:`3|F|/(2\pi r^2)` at R = r, θ = 0 (eq 40), 1.5 times the core pressure
     :math:`p=|F|/(\pi r^2)` (eq 43). :math:`a\sigma` at this stress measures the
     truncation of the sinh series in eq (38).
+
+    Parameters
+    ----------
+    force : array_like
+        Contact force amplitude :term:`F` (the modulus is used) [N].
+    radius : float
+        Contact radius :term:`r` [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Peak stress amplitude [Pa].
     """
     return 3.0 * np.abs(np.asarray(force)) / (2.0 * np.pi * float(radius) ** 2)
 
@@ -376,14 +532,24 @@ def peak_stress(force, radius):
 class ContactIteration:
     """Result of :func:`iterate_contact_force` (arrays over frequency).
 
-    F : contact force band amplitude [N], F = K_sys Y exactly
-    K_soil : eq (46) with C_eq evaluated at the previous iterate [N/m]
-    force_amplitude : that previous iterate |F_{k-1}|, at which C_eq was evaluated [N]
-    iterations : Fig. 11 passes (steps 6-8) done at each frequency [-]
-    converged : relative change of |F| <= tolerance at the last pass
-    last_change : that relative change [-]
-    history : max relative change over the still active frequencies, per pass
-    active_history : number of still active frequencies, per pass
+    Parameters
+    ----------
+    F : numpy.ndarray
+        Contact force band amplitude :term:`F`, F = K_sys Y exactly, complex [N].
+    K_soil : numpy.ndarray
+        Eq (46) with C_eq evaluated at the previous iterate, complex [N/m].
+    force_amplitude : numpy.ndarray
+        That previous iterate |F_{k-1}|, at which C_eq was evaluated [N].
+    iterations : numpy.ndarray of int
+        Fig. 11 passes (steps 6-8) done at each frequency.
+    converged : numpy.ndarray of bool
+        Per frequency: relative change of |F| <= tolerance at the last pass.
+    last_change : numpy.ndarray
+        That relative change [-].
+    history : numpy.ndarray
+        Maximum relative change over the still active frequencies, per pass [-].
+    active_history : numpy.ndarray of int
+        Number of still active frequencies, per pass.
     """
 
     F: np.ndarray
@@ -419,7 +585,7 @@ def _raise_or_flag(converged, frequency, on_failure, what):
 def iterate_contact_force(Y, K_veh, alpha_hs, omega, *, a, B, m, radius, phi="exact",
                           tolerance=1e-10, max_iterations=500, initial_force=None,
                           on_failure="raise", frequency=None):
-    r"""The Fig. 11 fixed-point iteration, vectorised over frequency.
+    r"""Run the Fig. 11 fixed-point iteration, vectorised over frequency.
 
     Starting from :math:`F_0` (default: the elastic force, :math:`K_{soil}=1/\alpha_{hs}`),
     each pass k does, at every frequency not yet converged,
@@ -435,30 +601,46 @@ def iterate_contact_force(Y, K_veh, alpha_hs, omega, *, a, B, m, radius, phi="ex
     Parameters
     ----------
     Y : array_like
-        Roughness band amplitude [m] (eq 23), per frequency.
-    K_veh : complex array_like
-        Vehicle dynamic stiffness [N/m] (eq 19).
-    alpha_hs : complex array_like
-        Loss-less half-space receptance [m/N].
+        Roughness band amplitude :term:`Y` (eq 23), per frequency [m].
+    K_veh : array_like
+        Vehicle dynamic stiffness :term:`K_veh` (eq 19), complex [N/m].
+    alpha_hs : array_like
+        Loss-less half-space receptance :term:`alpha`, complex [m/N].
     omega : array_like
-        Circular frequency [rad/s], > 0.
-    a, B, m, radius, phi
-        Rheology [1/Pa, s^-1 (Pa/s)^-m, -], contact radius [m], eq (42) reading.
-    tolerance : float
+        Circular frequency :term:`omega`, > 0 [rad/s].
+    a : float
+        Rheological parameter :term:`a` of eq (36) [1/Pa].
+    B : float
+        Rheological parameter :term:`B` of eq (36) [s^-1 (Pa/s)^-m].
+    m : float
+        Rheological exponent :term:`m` of eq (36), in [0, 1] [-].
+    radius : float
+        Contact radius :term:`r` [m].
+    phi : {"exact", "approx"}, optional
+        Reading of the angular factor, eq (42).
+    tolerance : float, optional
         Relative change of |F| that ends the iteration [-].
-    max_iterations : int
+    max_iterations : int, optional
         Pass limit.
     initial_force : array_like, optional
-        Starting force F_0 [N] (only |F_0| matters); default elastic.
-    on_failure : {"raise", "flag"}
+        Starting force F_0 (only |F_0| matters); default elastic [N].
+    on_failure : {"raise", "flag"}, optional
         Non-converged frequencies raise :class:`NonConvergenceError`, or are
         returned with ``converged = False`` and a :class:`NonConvergenceWarning`.
     frequency : array_like, optional
-        Frequencies [Hz], only used in messages.
+        Frequencies, only used in messages [Hz].
 
     Returns
     -------
     ContactIteration
+        Force, stiffness and convergence record per frequency.
+
+    Raises
+    ------
+    NonConvergenceError
+        If some frequency has not converged and ``on_failure="raise"``.
+    ValueError
+        If the inputs are out of range or soil and vehicle are not passive.
 
     Notes
     -----
@@ -515,12 +697,40 @@ def iterate_contact_force(Y, K_veh, alpha_hs, omega, *, a, B, m, radius, phi="ex
 
 
 def force_equation_residual(x, Y, K_veh, alpha_hs, omega, *, a, B, m, radius, phi="exact"):
-    r"""Residual of the scalar fixed-point equation in :math:`x=|F|` [N].
+    r"""Compute the residual of the scalar fixed-point equation in x = |F|.
 
     .. math:: g(x) = x\,\big|\alpha_{hs} + 1/K_{veh} - i\beta(\omega)x^m\big|\,-\,|Y|
 
     Strictly increasing in x for passive soil and vehicle; its root is the
     converged |F| of Fig. 11 (for :func:`scipy.optimize.brentq` cross-checks).
+
+    Parameters
+    ----------
+    x : float or array_like
+        Trial force amplitude |F| [N].
+    Y : array_like
+        Roughness band amplitude :term:`Y` [m].
+    K_veh : array_like
+        Vehicle dynamic stiffness :term:`K_veh`, complex [N/m].
+    alpha_hs : array_like
+        Loss-less half-space receptance :term:`alpha`, complex [m/N].
+    omega : array_like
+        Circular frequency :term:`omega` [rad/s].
+    a : float
+        Rheological parameter :term:`a` of eq (36) [1/Pa].
+    B : float
+        Rheological parameter :term:`B` of eq (36) [s^-1 (Pa/s)^-m].
+    m : float
+        Rheological exponent :term:`m` of eq (36), in [0, 1] [-].
+    radius : float
+        Contact radius :term:`r` [m].
+    phi : {"exact", "approx"}, optional
+        Reading of the angular factor, eq (42).
+
+    Returns
+    -------
+    numpy.ndarray
+        Residual g(x) [m].
     """
     A = np.asarray(alpha_hs, complex) + 1.0 / np.asarray(K_veh, complex)
     beta = _beta(omega, a=a, B=B, m=m, radius=radius, phi=phi)
@@ -529,13 +739,39 @@ def force_equation_residual(x, Y, K_veh, alpha_hs, omega, *, a, B, m, radius, ph
 
 
 def contraction_factor(force, K_veh, alpha_hs, omega, *, a, B, m, radius, phi="exact"):
-    r"""Local contraction constant :math:`mq` of the Fig. 11 map in :math:`\ln|F|` [-].
+    r"""Compute the local contraction constant m q of the Fig. 11 map in ln|F|.
 
     .. math::
        mq,\quad q = \frac{s(s-\operatorname{Im}A)}{(\operatorname{Re}A)^2+(s-\operatorname{Im}A)^2},
        \quad s = \beta|F|^m,\quad A=\alpha_{hs}+1/K_{veh}
 
     The error of ln|F| is multiplied by about -mq per pass.
+
+    Parameters
+    ----------
+    force : array_like
+        Contact force amplitude :term:`F` (the modulus is used) [N].
+    K_veh : array_like
+        Vehicle dynamic stiffness :term:`K_veh`, complex [N/m].
+    alpha_hs : array_like
+        Loss-less half-space receptance :term:`alpha`, complex [m/N].
+    omega : array_like
+        Circular frequency :term:`omega` [rad/s].
+    a : float
+        Rheological parameter :term:`a` of eq (36) [1/Pa].
+    B : float
+        Rheological parameter :term:`B` of eq (36) [s^-1 (Pa/s)^-m].
+    m : float
+        Rheological exponent :term:`m` of eq (36), in [0, 1] [-].
+    radius : float
+        Contact radius :term:`r` [m].
+    phi : {"exact", "approx"}, optional
+        Reading of the angular factor, eq (42).
+
+    Returns
+    -------
+    numpy.ndarray
+        Contraction constant m q [-].
     """
     a, B, m = rheology_parameters(a, B, m)
     A = np.asarray(alpha_hs, complex) + 1.0 / np.asarray(K_veh, complex)
@@ -546,7 +782,7 @@ def contraction_factor(force, K_veh, alpha_hs, omega, *, a, B, m, radius, phi="e
 
 def solve_force_bracketed(Y, K_veh, alpha_hs, omega, *, a, B, m, radius, phi="exact",
                           tolerance=1e-13, max_iterations=200):
-    r"""Root of the scalar force equation by safeguarded Newton on :math:`\ln|F|`, vectorised.
+    r"""Find the root of the scalar force equation by safeguarded Newton on ln|F|, vectorised.
 
     Solves :math:`h(u) = u + \ln|A - i\beta e^{mu}| - \ln|Y| = 0`, :math:`u=\ln|F|`,
     with :math:`h' = 1 + mq \ge 1`. The bracket is
@@ -555,10 +791,36 @@ def solve_force_bracketed(Y, K_veh, alpha_hs, omega, *, a, B, m, radius, phi="ex
     step leaving the bracket is replaced by bisection. An independent solution
     of the Fig. 11 fixed point.
 
+    Parameters
+    ----------
+    Y : array_like
+        Roughness band amplitude :term:`Y` [m].
+    K_veh : array_like
+        Vehicle dynamic stiffness :term:`K_veh`, complex [N/m].
+    alpha_hs : array_like
+        Loss-less half-space receptance :term:`alpha`, complex [m/N].
+    omega : array_like
+        Circular frequency :term:`omega` [rad/s].
+    a : float
+        Rheological parameter :term:`a` of eq (36) [1/Pa].
+    B : float
+        Rheological parameter :term:`B` of eq (36) [s^-1 (Pa/s)^-m].
+    m : float
+        Rheological exponent :term:`m` of eq (36), in [0, 1] [-].
+    radius : float
+        Contact radius :term:`r` [m].
+    phi : {"exact", "approx"}, optional
+        Reading of the angular factor, eq (42).
+    tolerance : float, optional
+        Step in ln|F| below which a frequency has converged, relative to
+        1 + |ln|F|| [-].
+    max_iterations : int, optional
+        Step limit.
+
     Returns
     -------
-    F : complex ndarray
-        Contact force band amplitude [N] (with the phase of K_sys Y).
+    F : numpy.ndarray
+        Contact force band amplitude, complex, with the phase of K_sys Y [N].
     iterations : int
         Newton/bisection steps used (all frequencies together).
 
@@ -607,7 +869,7 @@ def solve_force_bracketed(Y, K_veh, alpha_hs, omega, *, a, B, m, radius, phi="ex
 
 
 def statistical_amplitude_factor(m, kind="rms"):
-    r"""Equivalent harmonic amplitude over :math:`\sqrt2\sigma_F`, statistical linearization [-].
+    r"""Compute the equivalent harmonic amplitude over sqrt(2) sigma_F of the statistical linearization.
 
     ``"rms"`` (used by :func:`solve`): 1, the harmonic amplitude of equal mean square,
     :math:`F_{eq} = \sqrt2\,\sigma_F`.
@@ -617,6 +879,23 @@ def statistical_amplitude_factor(m, kind="rms"):
     dashpot, :math:`E[|F|^2]/(2C)`: :math:`F_{eq}^m = E[|F|^{2+m}]/E[|F|^2]` gives
     :math:`F_{eq} = \sqrt2\sigma_F\,\Gamma(2+m/2)^{1/m}` (1.284 at m = 1/2; the
     m -> 0 limit is :math:`e^{\psi(2)/2}` = 1.235).
+
+    Parameters
+    ----------
+    m : float
+        Rheological exponent :term:`m` [-].
+    kind : {"rms", "rayleigh"}, optional
+        Equivalent amplitude (see above).
+
+    Returns
+    -------
+    float
+        F_eq / (sqrt(2) sigma_F) [-].
+
+    Raises
+    ------
+    ValueError
+        If ``kind`` is unknown.
     """
     if kind == "rms":
         return 1.0
@@ -665,14 +944,92 @@ def _statistical_iteration(S_YY, f, K_veh, alpha_hs, omega, *, a, B, m, radius, 
 
 @dataclass(frozen=True)
 class NonlinearSolution(Solution):
-    """Arrays of the non-linear solve over ``frequency`` [Hz] (SI units).
+    """Arrays of the non-linear solve over ``frequency`` (SI units).
 
-    The fields of :class:`vsoil.linear.Solution` (same band-amplitude / PSD conventions),
-    and: ``Y_hs`` (elastic half-space part of Y_soil) [m], ``C_eq`` [N s/m] and
-    ``F_amplitude`` [N] (the amplitude that entered it), ``eta_equivalent``
-    = Im K_soil / Re K_soil [-], ``eta_compaction`` (:func:`compaction_loss_factor`),
-    per-frequency ``iterations``, ``converged``, ``contraction`` (local mq), and
-    iteration statistics.
+    The fields of :class:`vsoil.linear.Solution` (same band-amplitude / PSD
+    conventions) and the non-linear ones.
+
+    Parameters
+    ----------
+    frequency : numpy.ndarray
+        Frequency grid f [Hz].
+    delta_f : numpy.ndarray
+        Band width of each grid point :term:`Delta f` [Hz].
+    S_YY : numpy.ndarray
+        Roughness PSD :term:`S_YY` [m^2/Hz].
+    Y : numpy.ndarray
+        Roughness band amplitude :term:`Y` [m].
+    alpha : numpy.ndarray
+        Elastic half-space receptance :term:`alpha`, complex [m/N].
+    K_soil : numpy.ndarray
+        Soil dynamic stiffness :term:`K_soil`, eq (14) or (46), complex [N/m].
+    K_veh : numpy.ndarray
+        Vehicle dynamic stiffness :term:`K_veh`, complex [N/m].
+    K_sys : numpy.ndarray
+        System dynamic stiffness :term:`K_sys`, eq (24), complex [N/m].
+    F : numpy.ndarray
+        Contact-force amplitude :term:`F`, complex [N].
+    Y_soil : numpy.ndarray
+        Soil displacement :term:`Y_soil`, complex [m].
+    Y_veh : numpy.ndarray
+        Tyre-base displacement, complex [m].
+    Y_unsprung : numpy.ndarray
+        Unsprung-mass displacement Y_U, complex [m].
+    Y_sprung : numpy.ndarray
+        Sprung-mass displacement Y_S, complex [m].
+    Y_c : numpy.ndarray
+        Compaction per cycle :term:`Y_c` (eq 31b in the linear model,
+        F/(i omega C_eq) in the non-linear one), complex [m].
+    z : numpy.ndarray
+        Sinkage per passage :term:`z`, eq (32), complex [m].
+    Y_sprung_rigid : numpy.ndarray
+        Sprung-mass displacement on rigid ground (Y_veh = Y), complex [m].
+    Y_unsprung_rigid : numpy.ndarray
+        Unsprung-mass displacement on rigid ground (Y_veh = Y), complex [m].
+    S_zz : numpy.ndarray
+        Sinkage PSD [m^2/Hz].
+    z_rms_df : float
+        RMS sinkage :term:`z_rms` from the integral over df (reading b of eq 33) [m].
+    z_rms_domega : float
+        RMS sinkage from the literal integral over d omega of the per-Hz PSD
+        (reading a of eq 33), sqrt(2 pi) times ``z_rms_df`` [m].
+    sinkage_band : tuple
+        ``(f_lo, f_hi)`` of the z_rms integral [Hz].
+    Y_hs : numpy.ndarray
+        Elastic half-space part alpha F of Y_soil, complex [m].
+    C_eq : numpy.ndarray
+        Equivalent damping coefficient :term:`C_eq` [N s/m].
+    F_amplitude : numpy.ndarray
+        Force amplitude at which C_eq was evaluated [N].
+    eta_equivalent : numpy.ndarray
+        Total loss factor Im K_soil / Re K_soil [-].
+    eta_compaction : numpy.ndarray
+        Compaction loss factor (:func:`compaction_loss_factor`) [-].
+    iterations : numpy.ndarray of int
+        Iterations per frequency.
+    converged : numpy.ndarray of bool
+        Convergence flag per frequency.
+    contraction : numpy.ndarray
+        Local contraction constant m q (:func:`contraction_factor`) [-].
+    history : numpy.ndarray
+        Maximum relative change of |F| per pass [-].
+    linearization : str
+        ``"per_bin"`` or ``"statistical"``.
+    phi : str
+        Reading of eq (42), ``"exact"`` or ``"approx"``.
+    tolerance : float
+        Relative stopping tolerance [-].
+    max_iterations : int
+        Pass limit.
+    rheology : dict
+        ``{"a": [1/Pa], "B": [s^-1 (Pa/s)^-m], "m": [-]}``.
+    max_a_sigma : float
+        Largest a sigma at the peak stress, the sinh-series truncation measure [-].
+    F_rms : float
+        RMS contact force over the solved range [N].
+    info : dict, optional
+        Extra statistics (``sigma_max_Pa``; for the statistical linearization
+        ``F_statistical``, ``outer_iterations``, ``statistical_amplitude``).
     """
 
     Y_hs: np.ndarray
@@ -695,7 +1052,7 @@ class NonlinearSolution(Solution):
 
     @property
     def iteration_stats(self):
-        """(min, median, max) of the per-frequency iteration counts."""
+        """Minimum, median and maximum of the per-frequency iteration counts."""
         it = self.iterations
         return int(it.min()), float(np.median(it)), int(it.max())
 
@@ -714,34 +1071,60 @@ def solve(frequency, *, soil, vehicle, radius, speed, roughness_params, sinkage_
           linearization="per_bin", tolerance=1e-10, max_iterations=500, phi="exact",
           receptance_method="fast", initial="elastic", on_failure="raise",
           statistical_amplitude="rms"):
-    r"""Non-linear vehicle-soil solve over ``frequency`` [Hz], eqs (22)-(46), Fig. 11.
+    r"""Solve the non-linear vehicle-soil problem over a frequency grid, eqs (22)-(46), Fig. 11.
 
     Parameters
     ----------
-    frequency : strictly increasing positive 1-D array [Hz]
-    soil : :class:`vsoil.soil.SoilProperties` (c_P, c_S, rho; eta only for ``initial='linear'``)
-    vehicle : :class:`vsoil.vehicle.Vehicle`
-    radius : contact radius r [m]; speed : V_veh [m/s]
-    roughness_params : ``c_sp``, ``n``, ``contact_filter``, ``n_filtered`` (eqs 34-35)
-    sinkage_band : (f_lo, f_hi) of the z_rms integral [Hz]
-    rheology : mapping with ``a`` [1/Pa], ``B`` [s^-1 (Pa/s)^-m], ``m`` [-]
-    linearization : {"per_bin", "statistical"}
+    frequency : array_like
+        Strictly increasing positive 1-D grid f [Hz].
+    soil : vsoil.soil.SoilProperties
+        Soil properties: c_P, c_S, rho; eta only for ``initial='linear'``.
+    vehicle : vsoil.vehicle.Vehicle
+        Vehicle model.
+    radius : float
+        Contact radius :term:`r` [m].
+    speed : float
+        Vehicle speed :term:`V` [m/s].
+    roughness_params : mapping
+        ``c_sp`` [m^2/(cycle/m)], ``n`` [-], ``contact_filter`` and ``n_filtered``
+        (eqs 34-35).
+    sinkage_band : tuple of float
+        ``(f_lo, f_hi)`` of the z_rms integral [Hz].
+    rheology : mapping
+        ``a`` [1/Pa], ``B`` [s^-1 (Pa/s)^-m] and ``m`` [-] of eq (36).
+    linearization : {"per_bin", "statistical"}, optional
         ``per_bin``: the paper's scheme, C_eq at each frequency from that
         frequency's band amplitude |F| = |K_sys| sqrt(2 Delta f S_YY) (grid
         dependent). ``statistical``: one amplitude F_a = sqrt(2) sigma_F for all
         frequencies, sigma_F^2 = int S_FF df over the solved range, found by an
         outer fixed point (grid independent).
-    tolerance, max_iterations : stopping rule of the iteration(s)
-    phi : {"exact", "approx"} reading of eq (42)
-    receptance_method : passed to :func:`vsoil.halfspace.receptance`
-    initial : "elastic" (K_soil = 1/alpha_hs, default), "linear" (eq 14) or an
-        array of starting forces [N]
-    on_failure : "raise" or "flag" (see :func:`iterate_contact_force`)
-    statistical_amplitude : "rms" (default) or "rayleigh" (:func:`statistical_amplitude_factor`)
+    tolerance : float, optional
+        Relative stopping tolerance of the iteration(s) [-].
+    max_iterations : int, optional
+        Pass limit of the iteration(s).
+    phi : {"exact", "approx"}, optional
+        Reading of eq (42).
+    receptance_method : str, optional
+        Passed to :func:`vsoil.halfspace.receptance`.
+    initial : {"elastic", "linear"} or array_like, optional
+        ``"elastic"`` (K_soil = 1/alpha_hs, default), ``"linear"`` (eq 14) or an
+        array of starting forces [N].
+    on_failure : {"raise", "flag"}, optional
+        See :func:`iterate_contact_force`.
+    statistical_amplitude : {"rms", "rayleigh"}, optional
+        See :func:`statistical_amplitude_factor`.
 
     Returns
     -------
     NonlinearSolution
+        All spectra and the iteration record.
+
+    Raises
+    ------
+    ValueError
+        If an option or a rheological parameter is invalid.
+    NonConvergenceError
+        If the iteration does not converge and ``on_failure="raise"``.
 
     Notes
     -----
@@ -825,9 +1208,30 @@ def solve(frequency, *, soil, vehicle, radius, speed, roughness_params, sinkage_
 
 
 def resonance_frequencies(vehicle, f_min=0.1, f_max=100.0, points=40001):
-    """Bounce and hop: the two lowest local maxima of |K_veh| (eq 19) [Hz].
+    """Find bounce and hop: the two lowest local maxima of |K_veh| (eq 19).
 
     Located on a dense log grid and refined by a parabola through the peak in log f.
+
+    Parameters
+    ----------
+    vehicle : vsoil.vehicle.Vehicle
+        Vehicle model.
+    f_min : float, optional
+        Lower end of the search grid [Hz].
+    f_max : float, optional
+        Upper end of the search grid [Hz].
+    points : int, optional
+        Number of grid points.
+
+    Returns
+    -------
+    tuple of float
+        ``(f_bounce, f_hop)`` [Hz].
+
+    Raises
+    ------
+    ValueError
+        If |K_veh| has fewer than two maxima on the grid.
     """
     f = np.geomspace(f_min, f_max, int(points))
     k = np.abs(vehicle.dynamic_stiffness(2 * np.pi * f))

@@ -105,14 +105,27 @@ def _uniform_step(distance, elevation):
 
 
 def default_nperseg(n):
-    """Welch segment length used when none is given: the largest power of two
-    <= n/4 (at least 7 half-overlapping segments), at least 16 samples."""
+    """Return the Welch segment length used when none is given.
+
+    The largest power of two <= n/4 (at least 7 half-overlapping segments), at
+    least 16 samples.
+
+    Parameters
+    ----------
+    n : int
+        Number of profile samples.
+
+    Returns
+    -------
+    int
+        Segment length in samples.
+    """
     return int(max(16, 2 ** int(math.floor(math.log2(max(n / 4.0, 16))))))
 
 
 # --------------------------------------------------------------------------- PSD
 def profile_psd(distance, elevation, *, nperseg=None, detrend="linear"):
-    r"""One-sided spatial PSD of a profile by Welch's method [1]_.
+    r"""Compute the one-sided spatial PSD of a profile by Welch's method [1]_.
 
     Hann window, 50 % overlap, each segment detrended (``detrend``), density scaling
     with the sampling rate :math:`1/\Delta x` [samples/m], so that
@@ -125,9 +138,9 @@ def profile_psd(distance, elevation, *, nperseg=None, detrend="linear"):
     elevation : array_like
         Heights [m].
     nperseg : int, optional
-        Segment length [samples]; default :func:`default_nperseg`. The lowest resolved
-        spatial frequency is :math:`1/(n_{perseg}\Delta x)`.
-    detrend : {"linear", "constant", False}
+        Segment length in samples; default :func:`default_nperseg`. The lowest
+        resolved spatial frequency is :math:`1/(n_{perseg}\Delta x)`.
+    detrend : {"linear", "constant", False}, optional
         Per-segment detrending (``scipy.signal.welch``). Linear detrending removes the
         slope of a levelled line; it depresses bin 1, and on a red spectrum the Hann
         main lobe raises bins 2-3, so fit bands should start at about
@@ -138,7 +151,7 @@ def profile_psd(distance, elevation, *, nperseg=None, detrend="linear"):
     omega : numpy.ndarray
         Spatial frequency :math:`\Omega` [cycle/m], DC bin removed.
     psd : numpy.ndarray
-        :math:`S_{xx}(\Omega)` [m²/(cycle/m)], one-sided (= ISO :math:`G_d(n)`).
+        One-sided :math:`S_{xx}(\Omega)` (= ISO :math:`G_d(n)`) [m²/(cycle/m)].
     """
     x, z, dx = _uniform_step(distance, elevation)
     if nperseg is None:
@@ -152,7 +165,7 @@ def profile_psd(distance, elevation, *, nperseg=None, detrend="linear"):
 
 
 def welch_dof(n_samples, nperseg=None):
-    r"""Equivalent degrees of freedom :math:`\nu` of :func:`profile_psd` [-].
+    r"""Compute the equivalent degrees of freedom of :func:`profile_psd`.
 
     Percival & Walden [2]_ eq (292b) for Hann segments with 50 % overlap:
 
@@ -160,6 +173,18 @@ def welch_dof(n_samples, nperseg=None):
               \left|\sum_t h_t h_{t+mS}\right|^2},\qquad \sum_t h_t^2 = 1
 
     (:math:`N_B` segments, shift :math:`S`). Valid away from the DC and Nyquist bins.
+
+    Parameters
+    ----------
+    n_samples : int
+        Number of profile samples.
+    nperseg : int, optional
+        Segment length in samples; default :func:`default_nperseg`.
+
+    Returns
+    -------
+    float
+        Degrees of freedom nu [-].
     """
     n = int(n_samples)
     nperseg = default_nperseg(n) if nperseg is None else int(nperseg)
@@ -177,7 +202,18 @@ def welch_dof(n_samples, nperseg=None):
 
 
 def log_bias(dof):
-    r""":math:`E[\ln(\chi^2_\nu/\nu)] = \psi(\nu/2)-\ln(\nu/2)` [-], the bias of a log-PSD."""
+    r"""Compute the bias of a log-PSD, :math:`E[\ln(\chi^2_\nu/\nu)] = \psi(\nu/2)-\ln(\nu/2)`.
+
+    Parameters
+    ----------
+    dof : float
+        Equivalent degrees of freedom nu, > 0 [-].
+
+    Returns
+    -------
+    float
+        Expected error of ln S [-].
+    """
     dof = float(dof)
     if not dof > 0:
         raise ValueError(f"dof must be > 0, got {dof}")
@@ -205,15 +241,26 @@ def _band(omega, psd, band):
 class PowerLawFit:
     """Result of :func:`fit_power_law`.
 
-    Attributes
+    Parameters
     ----------
-    c_sp, c_sp_std : C_sp and its standard uncertainty [m^2/(cycle/m)]
-    n, n_std : exponent N and its standard uncertainty [-]
-    cov_ln : covariance of (ln C_sp, N)
-    band : fitted band [cycle/m]
-    points : number of PSD points used
-    residual_std : rms residual of ln S [-]
-    bias_corrected : whether the log-periodogram bias was removed
+    c_sp : float
+        Roughness coefficient :term:`C_sp` [m^2/(cycle/m)].
+    c_sp_std : float
+        Its standard uncertainty [m^2/(cycle/m)].
+    n : float
+        Exponent :term:`N` [-].
+    n_std : float
+        Its standard uncertainty [-].
+    cov_ln : numpy.ndarray
+        Covariance of (ln C_sp, N) [-].
+    band : tuple
+        Fitted band [cycle/m].
+    points : int
+        Number of PSD points used.
+    residual_std : float
+        RMS residual of ln S [-].
+    bias_corrected : bool
+        Whether the log-periodogram bias was removed.
     """
 
     c_sp: float
@@ -227,7 +274,18 @@ class PowerLawFit:
     bias_corrected: bool
 
     def psd(self, omega):
-        """Fitted S_xx at ``omega`` [cycle/m] -> [m^2/(cycle/m)]."""
+        """Evaluate the fitted spatial PSD.
+
+        Parameters
+        ----------
+        omega : array_like
+            Spatial frequency Omega [cycle/m].
+
+        Returns
+        -------
+        numpy.ndarray
+            Fitted S_xx [m^2/(cycle/m)].
+        """
         return self.c_sp * np.asarray(omega, float) ** (-self.n)
 
 
@@ -249,21 +307,22 @@ def fit_power_law(omega, psd, band, *, dof=None, correlated_bins=True):
     Parameters
     ----------
     omega : array_like
-        :math:`\Omega` [cycle/m].
+        Spatial frequency :math:`\Omega` [cycle/m].
     psd : array_like
-        :math:`S_{xx}` [m²/(cycle/m)], > 0 in the band.
+        Spatial PSD :math:`S_{xx}`, > 0 in the band [m²/(cycle/m)].
     band : tuple of float
         ``(omega_lo, omega_hi)`` [cycle/m].
     dof : float, optional
         Equivalent degrees of freedom of the PSD estimate (:func:`welch_dof`); when
-        given, :math:`\ln S` is corrected by :func:`log_bias` before the fit.
-    correlated_bins : bool
+        given, :math:`\ln S` is corrected by :func:`log_bias` before the fit [-].
+    correlated_bins : bool, optional
         The PSD points are adjacent bins of :func:`profile_psd` (Hann window); set
         False for independent points (e.g. band averages).
 
     Returns
     -------
     PowerLawFit
+        C_sp, N and their uncertainties.
     """
     om, s = _band(omega, psd, band)
     y = np.log(s) - (log_bias(dof) if dof is not None else 0.0)
@@ -295,15 +354,24 @@ def fit_power_law(omega, psd, band, *, dof=None, correlated_bins=True):
 class ISO8608Class:
     """Result of :func:`iso8608_class`.
 
-    Attributes
+    Parameters
     ----------
-    road_class : "A" ... "H"
-    gd_n0, gd_n0_std : fitted Gd(n0) and its standard uncertainty [m^3]
-    n0 : reference spatial frequency [cycle/m]
-    waviness : w used in the fit [-]
-    band : fitted band [cycle/m]
-    points : number of PSD points used
-    class_limits : (lower, upper) Gd(n0) limits of the class [m^3] (upper inf for H)
+    road_class : str
+        ``"A"`` ... ``"H"``.
+    gd_n0 : float
+        Fitted Gd(n0) [m^3].
+    gd_n0_std : float
+        Its standard uncertainty [m^3].
+    n0 : float
+        Reference spatial frequency [cycle/m].
+    waviness : float
+        Waviness w used in the fit [-].
+    band : tuple
+        Fitted band [cycle/m].
+    points : int
+        Number of PSD points used.
+    class_limits : tuple
+        ``(lower, upper)`` Gd(n0) limits of the class, upper inf for H [m^3].
     """
 
     road_class: str
@@ -317,10 +385,20 @@ class ISO8608Class:
 
 
 def iso8608_letter(gd_n0):
-    """ISO 8608 class letter for a displacement PSD level Gd(n0) [m^3] at n0 = 0.1 cycle/m.
+    """Return the ISO 8608 class letter for a displacement PSD level Gd(n0) at n0 = 0.1 cycle/m.
 
     A: Gd < 32e-6; B: 32e-6 <= Gd < 128e-6; ...; G: 32768e-6 <= Gd < 131072e-6;
-    H: Gd >= 131072e-6 m^3 (ref. [3]_ of the module).
+    H: Gd >= 131072e-6 m^3 (ref. [3] of the module).
+
+    Parameters
+    ----------
+    gd_n0 : float
+        Displacement PSD level Gd(n0), > 0 [m^3].
+
+    Returns
+    -------
+    str
+        Class letter ``"A"`` ... ``"H"``.
     """
     g = float(gd_n0)
     if not (math.isfinite(g) and g > 0):
@@ -333,7 +411,7 @@ def iso8608_letter(gd_n0):
 
 def iso8608_class(omega, psd, *, band=None, n0=ISO_N0, waviness=ISO_WAVINESS, dof=None,
                   correlated_bins=True):
-    r"""ISO 8608 road class of a measured displacement PSD.
+    r"""Classify a measured displacement PSD by ISO 8608 road class.
 
     Fits the ISO classification spectrum :math:`G_d(n)=G_d(n_0)(n/n_0)^{-w}` with the
     waviness fixed (:math:`w=2`, :math:`n_0=0.1` cycle/m) to :math:`S_{xx}` in a band
@@ -350,8 +428,10 @@ def iso8608_class(omega, psd, *, band=None, n0=ISO_N0, waviness=ISO_WAVINESS, do
 
     Parameters
     ----------
-    omega, psd : array_like
-        :math:`n` [cycle/m] and :math:`G_d=S_{xx}` [m³].
+    omega : array_like
+        Spatial frequency :math:`n` [cycle/m].
+    psd : array_like
+        Displacement PSD :math:`G_d=S_{xx}` [m³].
     band : tuple, optional
         Fit band [cycle/m]; default one decade centred on :math:`n_0` in
         :math:`\ln n`, :math:`(n_0/\sqrt{10},\ n_0\sqrt{10})` = (0.032, 0.32) cycle/m
@@ -363,13 +443,15 @@ def iso8608_class(omega, psd, *, band=None, n0=ISO_N0, waviness=ISO_WAVINESS, do
         0.156-0.32 cycle/m; with the bias correction and the residual leakage of bin 4
         a Monte Carlo of the example gives -0.4 % on average, scatter 13 %), far
         inside a class (a factor 4 wide).
-    n0 : float
+    n0 : float, optional
         Reference spatial frequency [cycle/m].
-    waviness : float
-        :math:`w` [-].
-    dof, correlated_bins
-        As :func:`fit_power_law` (log-periodogram bias correction; Hann-bin
-        variance inflation).
+    waviness : float, optional
+        Waviness :math:`w` [-].
+    dof : float, optional
+        Degrees of freedom for the log-periodogram bias correction, as
+        :func:`fit_power_law` [-].
+    correlated_bins : bool, optional
+        Apply the Hann-bin variance inflation, as :func:`fit_power_law`.
 
     Returns
     -------

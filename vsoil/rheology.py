@@ -66,7 +66,7 @@ def _sinhc(x):
 
 # --------------------------------------------------------------------------- eq (36)
 def keedwell_rate(sigma, sigma_dot, *, a, B, m):
-    r"""Compaction strain rate of the Keedwell dashpot, eq (36) [1/s].
+    r"""Compute the compaction strain rate of the Keedwell dashpot, eq (36).
 
     .. math:: \dot\varepsilon_c = B\,|\dot\sigma|^{m}\,\sinh(a\sigma)
 
@@ -77,11 +77,11 @@ def keedwell_rate(sigma, sigma_dot, *, a, B, m):
     sigma_dot : array_like
         Stress rate :math:`\dot\sigma` [Pa/s].
     a : float
-        Rheological parameter [1/Pa], > 0.
+        Rheological parameter :term:`a` of eq (36), > 0 [1/Pa].
     B : float
-        Rheological parameter [s^-1 (Pa/s)^-m], > 0.
+        Rheological parameter :term:`B` of eq (36), > 0 [s^-1 (Pa/s)^-m].
     m : float
-        Rheological exponent [-], in [0, 1].
+        Rheological exponent :term:`m`, in [0, 1] [-].
 
     Returns
     -------
@@ -114,18 +114,22 @@ def force_to_stress_parameters(a_force, B_force, m, *, area, height):
     Parameters
     ----------
     a_force : float
-        :math:`a_F` [1/N].
+        Force-form parameter :math:`a_F` [1/N].
     B_force : float
-        :math:`B_F` [m s^-1 (N/s)^-m].
+        Force-form parameter :math:`B_F` [m s^-1 (N/s)^-m].
     m : float
-        Exponent [-].
-    area, height : float
-        Sample cross-section :math:`A` [m^2] and height :math:`h` [m].
+        Rheological exponent :term:`m` [-].
+    area : float
+        Sample cross-section :math:`A` [m^2].
+    height : float
+        Sample height :math:`h` [m].
 
     Returns
     -------
-    tuple of float
-        ``(a, B)`` in [1/Pa] and [s^-1 (Pa/s)^-m].
+    a : float
+        Stress-form parameter :term:`a` [1/Pa].
+    B : float
+        Stress-form parameter :term:`B` [s^-1 (Pa/s)^-m].
     """
     a_force, B_force, m = rheology_parameters(a_force, B_force, m)
     area = _positive_scalar("area", area)
@@ -135,7 +139,7 @@ def force_to_stress_parameters(a_force, B_force, m, *, area, height):
 
 # --------------------------------------------------------------------------- App. A
 def proctor_spring_rate(D, mould_diameter=PROCTOR_MOULD_DIAMETER, mould_height=PROCTOR_MOULD_HEIGHT):
-    r"""Equivalent spring rate of the soil cylinder, eq (A-9).
+    r"""Compute the equivalent spring rate of the soil cylinder, eq (A-9).
 
     .. math:: k_{cyl} = \frac{A_{cyl} D}{h_{cyl}}, \qquad A_{cyl} = \pi d^2/4
 
@@ -143,13 +147,17 @@ def proctor_spring_rate(D, mould_diameter=PROCTOR_MOULD_DIAMETER, mould_height=P
     ----------
     D : float
         Constrained modulus of eq (6) [Pa].
-    mould_diameter, mould_height : float
-        Mould diameter :math:`d` and sample height :math:`h_{cyl}` [m].
+    mould_diameter : float, optional
+        Mould diameter :math:`d` [m].
+    mould_height : float, optional
+        Sample height :math:`h_{cyl}` [m].
 
     Returns
     -------
-    tuple of float
-        ``(k_cyl [N/m], A_cyl [m^2])``.
+    k_cyl : float
+        Spring rate of the cylinder [N/m].
+    A_cyl : float
+        Cross-section of the cylinder [m^2].
     """
     D = _positive_scalar("D", D)
     d = _positive_scalar("mould_diameter", mould_diameter)
@@ -159,7 +167,7 @@ def proctor_spring_rate(D, mould_diameter=PROCTOR_MOULD_DIAMETER, mould_height=P
 
 
 def elastic_rate(v, c, m, direction=1.0):
-    r"""Elastic-element rate :math:`\dot y_e` of the Proctor Maxwell element [m/s].
+    r"""Compute the elastic-element rate of the Proctor Maxwell element.
 
     Solves the implicit dashpot relation of (A-2)-(A-5),
 
@@ -185,14 +193,19 @@ def elastic_rate(v, c, m, direction=1.0):
     c : float
         Dashpot coefficient [m^(1-m) s^(m-1)] as above (sign of :math:`\sigma`).
     m : float
-        Exponent [-].
-    direction : float
-        Sign used when ``v == 0``.
+        Rheological exponent :term:`m` [-].
+    direction : float, optional
+        Sign used when ``v == 0`` [-].
 
     Returns
     -------
     float
-        :math:`\dot y_e` [m/s].
+        Elastic rate :math:`\dot y_e` [m/s].
+
+    Raises
+    ------
+    FloatingPointError
+        If ``m = 1`` and the relation has no solution.
     """
     if m == 0.0:
         return v - c
@@ -230,24 +243,42 @@ def elastic_rate(v, c, m, direction=1.0):
 class ProctorHistory:
     """Time history of one simulated Proctor blow (App. A, Fig. A3).
 
-    Attributes
+    Parameters
     ----------
-    t : time [s]
-    eps_total : total strain y/h_cyl [-], eq (A-7)
-    eps_elastic : elastic strain y_e/h_cyl [-]
-    eps_compaction : compaction strain (y - y_e)/h_cyl [-]
-    velocity : hammer velocity dy/dt [m/s]
-    stress : sample stress k_cyl y_e / A_cyl [Pa], eq (A-4)
-    final_strain : settled compaction strain [-] (last value when ``settled`` is False)
-    strain_at_fig_a3_end : compaction strain at t = 0.014 s [-] (nan if not reached)
-    settled : whether the settling criterion was met before ``t_max``
-    settle_time : time at which it was met [s]
-    n_reversals : number of hammer-velocity reversals
-    ambiguous_reversals : reversals into a loading phase (sigma*v > 0) where the
-        sign branch rule of :func:`elastic_rate` and plain continuity of the root
-        differ (0 in the paper's case)
-    method, dt, params : solver and inputs used
-    diverged : True when an Euler scheme blew up (the arrays are nan from there)
+    t : numpy.ndarray
+        Time [s].
+    eps_total : numpy.ndarray
+        Total strain y/h_cyl, eq (A-7) [-].
+    eps_elastic : numpy.ndarray
+        Elastic strain y_e/h_cyl [-].
+    eps_compaction : numpy.ndarray
+        Compaction strain (y - y_e)/h_cyl [-].
+    velocity : numpy.ndarray
+        Hammer velocity dy/dt [m/s].
+    stress : numpy.ndarray
+        Sample stress k_cyl y_e / A_cyl, eq (A-4) [Pa].
+    final_strain : float
+        Settled compaction strain (last value when ``settled`` is False) [-].
+    strain_at_fig_a3_end : float
+        Compaction strain at t = 0.014 s (nan if not reached) [-].
+    settled : bool
+        Whether the settling criterion was met before ``t_max``.
+    settle_time : float
+        Time at which it was met [s].
+    n_reversals : int
+        Number of hammer-velocity reversals.
+    ambiguous_reversals : int
+        Reversals into a loading phase (sigma*v > 0) where the sign branch rule of
+        :func:`elastic_rate` and plain continuity of the root differ (0 in the
+        paper's case).
+    method : str
+        Solver used.
+    dt : float or None
+        Time step of the Euler schemes, None for the ODE solvers [s].
+    params : dict, optional
+        Inputs used (rheology, D, hammer and mould, k_cyl, A_cyl).
+    diverged : bool, optional
+        True when an Euler scheme blew up (the arrays are nan from there).
     """
 
     t: np.ndarray
@@ -312,16 +343,22 @@ def proctor_history(
     Parameters
     ----------
     a : float
-        [1/Pa]. B : float [s^-1 (Pa/s)^-m]. m : float [-] (units: module docstring).
+        Rheological parameter :term:`a` of eq (36), > 0 [1/Pa].
+    B : float
+        Rheological parameter :term:`B` of eq (36), > 0 [s^-1 (Pa/s)^-m].
+    m : float
+        Rheological exponent :term:`m`, in [0, 1] [-].
     D : float
         Constrained modulus of eq (6) [Pa].
-    hammer_mass : float
-        :math:`M` [kg].
-    impact_velocity : float
-        :math:`v_0` [m/s] (App. A text 2.274; Fig. A2 2.276).
-    mould_diameter, mould_height : float
-        [m]; default the standard 4-inch modified Proctor mould, full height.
-    method : {"LSODA", "Radau", "BDF", "euler", "euler_implicit"}
+    hammer_mass : float, optional
+        Hammer mass :math:`M` [kg].
+    impact_velocity : float, optional
+        Impact velocity :math:`v_0` (App. A text 2.274; Fig. A2 2.276) [m/s].
+    mould_diameter : float, optional
+        Mould diameter; default the standard 4-inch modified Proctor mould [m].
+    mould_height : float, optional
+        Sample height; default the full mould height [m].
+    method : {"LSODA", "Radau", "BDF", "euler", "euler_implicit"}, optional
         ``"LSODA"`` (default) / ``"Radau"`` / ``"BDF"``: ``scipy.integrate.solve_ivp`` with an
         event at every hammer-velocity reversal (where :math:`\dot y_e` jumps),
         restarted on the new branch. ``"euler"``: the paper's forward scheme of
@@ -331,21 +368,28 @@ def proctor_history(
         :math:`\dot y_e` solved from the implicit relation each step.
     dt : float, optional
         Time step of the Euler schemes [s].
-    rtol : float
+    rtol : float, optional
         Relative tolerance of the ODE solvers (absolute tolerances are scaled
-        from :math:`v_0` and :math:`v_0\sqrt{M/k_{cyl}}`).
+        from :math:`v_0` and :math:`v_0\sqrt{M/k_{cyl}}`) [-].
     t_end : float, optional
         Fixed end time [s]. If omitted, integrate until settled (ODE methods) or
         to 0.05 s (Euler schemes).
-    t_max : float
+    t_max : float, optional
         Upper limit of the integration when settling [s].
-    settle_tol : float
+    settle_tol : float, optional
         Settling criterion: the compaction strain changes by less than this over
         one full oscillation (two successive velocity reversals) [-].
 
     Returns
     -------
     ProctorHistory
+        Strain, velocity and stress histories and the settled strain.
+
+    Raises
+    ------
+    ValueError
+        If an input is out of range, the method is unknown, or an Euler scheme
+        has no ``dt``.
     """
     a, B, m, M, v0, k, area, h = _proctor_setup(
         a, B, m, D, hammer_mass, impact_velocity, mould_diameter, mould_height
@@ -507,7 +551,7 @@ def proctor_compaction(
     mould_diameter=PROCTOR_MOULD_DIAMETER,
     mould_height=PROCTOR_MOULD_HEIGHT,
 ):
-    r"""Settled compaction strain of one simulated Proctor blow, App. A [-].
+    r"""Compute the settled compaction strain of one simulated Proctor blow, App. A.
 
     .. math:: \varepsilon_c = \lim_{t\to\infty}\frac{y(t)-y_e(t)}{h_{cyl}}
 
@@ -517,19 +561,21 @@ def proctor_compaction(
     Parameters
     ----------
     a : float
-        [1/Pa], > 0.
+        Rheological parameter :term:`a` of eq (36), > 0 [1/Pa].
     B : float
-        [s^-1 (Pa/s)^-m], > 0.
+        Rheological parameter :term:`B` of eq (36), > 0 [s^-1 (Pa/s)^-m].
     m : float
-        [-], in [0, 1].
+        Rheological exponent :term:`m`, in [0, 1] [-].
     D : float
         Constrained modulus of eq (6) [Pa].
-    hammer_mass : float
-        [kg].
-    impact_velocity : float
-        [m/s].
-    mould_diameter, mould_height : float
-        [m].
+    hammer_mass : float, optional
+        Hammer mass :math:`M` [kg].
+    impact_velocity : float, optional
+        Impact velocity :math:`v_0` [m/s].
+    mould_diameter : float, optional
+        Mould diameter [m].
+    mould_height : float, optional
+        Sample height [m].
 
     Returns
     -------
@@ -555,7 +601,7 @@ def fit_proctor_a(
     settle_tol=1e-8,
     **proctor_kwargs,
 ):
-    r"""Rheological parameter :math:`a` reproducing a target Proctor strain, App. A.
+    r"""Find the rheological parameter a that reproduces a target Proctor strain, App. A.
 
     Root-finds :math:`a` (Brent's method on :math:`\log a`) such that the settled
     compaction strain of :func:`proctor_history` equals ``target_strain``, usually
@@ -570,25 +616,32 @@ def fit_proctor_a(
     D : float
         Constrained modulus [Pa].
     m : float
-        Exponent [-].
+        Rheological exponent :term:`m` [-].
     B : float, optional
         Fixed :math:`B` [s^-1 (Pa/s)^-m]. If omitted, :math:`B=a` numerically,
         as the paper does (:math:`a=B=1.716\times10^{-5}`).
-    a_start : float
+    a_start : float, optional
         First trial value [1/Pa].
-    bracket : tuple of float
+    bracket : tuple of float, optional
         Limits of the search for :math:`a` [1/Pa].
-    xtol : float
-        Tolerance on :math:`\log a`.
-    rtol, settle_tol : float
-        Passed to :func:`proctor_history` (defaults as :func:`proctor_compaction`).
+    xtol : float, optional
+        Tolerance on :math:`\log a` [-].
+    rtol : float, optional
+        Passed to :func:`proctor_history` (default as :func:`proctor_compaction`) [-].
+    settle_tol : float, optional
+        Passed to :func:`proctor_history` (default as :func:`proctor_compaction`) [-].
     **proctor_kwargs
         ``hammer_mass``, ``impact_velocity``, ``mould_diameter``, ``mould_height``.
 
     Returns
     -------
     float
-        :math:`a` [1/Pa].
+        Parameter :term:`a` [1/Pa].
+
+    Raises
+    ------
+    ValueError
+        If the target strain is not reached within ``bracket``.
     """
     target = _positive_scalar("target_strain", target_strain)
     lo_lim = _positive_scalar("bracket[0]", bracket[0])
@@ -628,7 +681,7 @@ def fit_proctor_a(
 
 # --------------------------------------------------------------------------- App. B
 def oedometer_force_controlled(t, *, phi, a, B, m, k_sample, form="zero_start"):
-    r"""Sample compression in a force-controlled oedometer test, eqs (B-1)-(B-3) [m].
+    r"""Compute the sample compression in a force-controlled oedometer test, eqs (B-1)-(B-3).
 
     With :math:`F=\varphi t` (B-1) the dashpot rate is
     :math:`v=B\varphi^m\sinh(a\varphi t)` (B-2); integrated from :math:`x(0)=0` and
@@ -649,10 +702,15 @@ def oedometer_force_controlled(t, *, phi, a, B, m, k_sample, form="zero_start"):
     phi : float
         Force rate :math:`\varphi` [N/s], > 0.
     a : float
-        [1/N] (force form). B : float [m s^-1 (N/s)^-m]. m : float [-].
+        Rheological parameter :term:`a`, force form, > 0 [1/N].
+    B : float
+        Rheological parameter :term:`B`, force form, > 0 [m s^-1 (N/s)^-m].
+    m : float
+        Rheological exponent :term:`m`, in [0, 1] [-].
     k_sample : float
         Sample stiffness [N/m].
-    form : {"zero_start", "printed"}
+    form : {"zero_start", "printed"}, optional
+        Integration constant: x(0) = 0 (default) or the printed form.
 
     Returns
     -------
@@ -688,7 +746,7 @@ def _gauss_cumulative(fun, x, n=16):
 
 
 def oedometer_displacement_controlled(F, *, psi, a, B, m):
-    r"""Compression vs force in a displacement-controlled oedometer test, eq (B-8) [m].
+    r"""Compute compression versus force in a displacement-controlled oedometer test, eq (B-8).
 
     With the closure rate :math:`\psi` imposed on the dashpot (B-4) and the elastic
     part neglected (B-5), :math:`\psi = B\dot F^m\sinh(aF)`, so
@@ -706,7 +764,11 @@ def oedometer_displacement_controlled(F, *, psi, a, B, m):
     psi : float
         Closure rate :math:`\psi` [m/s], > 0.
     a : float
-        [1/N]. B : float [m s^-1 (N/s)^-m]. m : float [-], in (0, 1].
+        Rheological parameter :term:`a`, force form, > 0 [1/N].
+    B : float
+        Rheological parameter :term:`B`, force form, > 0 [m s^-1 (N/s)^-m].
+    m : float
+        Rheological exponent :term:`m`, in (0, 1] [-].
 
     Returns
     -------
@@ -742,21 +804,44 @@ def _check_increasing(name, x, strict=True):
 class OedometerFit:
     """Result of :func:`fit_oedometer`.
 
-    Attributes
+    Fitted parameters are in the force form; ``nan`` for those that are not
+    identifiable.
+
+    Parameters
     ----------
-    a, B, m : fitted parameters (force form, [1/N], [m s^-1 (N/s)^-m], [-]);
-        ``nan`` for those that are not identifiable
-    a_std, B_std, m_std : standard uncertainties (same units)
-    k_sample, k_sample_std : sample stiffness [N/m] (force-controlled kind)
-    identifiable : False when the data cannot separate the parameters
-    message : explanation (what is and is not identified)
-    combination : for a single loading rate in (B-3), the identified combination
-        ``B*phi**(m-1)`` [m/N] and its uncertainty, else None
-    covariance : covariance of the fitted internal variables
-    internal_names : names of the internal variables (log a, log B, m, log k)
-    residual_std : rms residual [m]
-    singular_values : singular values of the scaled Jacobian
-    kind : "force" or "displacement"
+    a : float
+        Fitted :term:`a` [1/N].
+    B : float
+        Fitted :term:`B` [m s^-1 (N/s)^-m].
+    m : float
+        Fitted :term:`m` [-].
+    a_std : float
+        Standard uncertainty of ``a`` [1/N].
+    B_std : float
+        Standard uncertainty of ``B`` [m s^-1 (N/s)^-m].
+    m_std : float
+        Standard uncertainty of ``m`` [-].
+    k_sample : float or None
+        Sample stiffness (force-controlled kind) [N/m].
+    k_sample_std : float or None
+        Its standard uncertainty [N/m].
+    identifiable : bool
+        False when the data cannot separate the parameters.
+    message : str
+        Explanation (what is and is not identified).
+    combination : tuple or None
+        For a single loading rate in (B-3), the identified combination
+        ``B*phi**(m-1)`` and its uncertainty [m/N], else None.
+    covariance : numpy.ndarray
+        Covariance of the fitted internal variables [units of ``internal_names``].
+    internal_names : tuple
+        Names of the internal variables (log a, log B, m, log k).
+    residual_std : float
+        RMS residual [m].
+    singular_values : numpy.ndarray
+        Singular values of the column-scaled Jacobian [m].
+    kind : str
+        ``"force"`` or ``"displacement"``.
     """
 
     a: float
@@ -815,14 +900,31 @@ def _parse_curves(curves, kind, monotonic_tol):
 
 
 def validate_oedometer_curves(curves, *, kind="force", monotonic_tol=0.02):
-    """Check oedometer curves as :func:`fit_oedometer` will (positive rate, increasing
-    time or force, finite monotonic compression, >= 4 points); ``ValueError`` naming the curve."""
+    """Check oedometer curves as :func:`fit_oedometer` will.
+
+    A curve needs a positive rate, increasing time or force, a finite monotonic
+    compression and at least 4 points.
+
+    Parameters
+    ----------
+    curves : mapping or sequence of mapping
+        Curves as for :func:`fit_oedometer`.
+    kind : {"force", "displacement"}, optional
+        Test kind.
+    monotonic_tol : float, optional
+        Allowed relative non-monotonic noise in ``x`` [-].
+
+    Raises
+    ------
+    ValueError
+        Naming the curve and the problem.
+    """
     _parse_curves(curves, kind, monotonic_tol)
 
 
 def fit_oedometer(curves, *, kind="force", k_sample=None, x0=None, monotonic_tol=0.02,
                   condition_limit=1e8):
-    r"""Least-squares fit of :math:`(a, B, m)` to oedometer curves, App. B.
+    r"""Fit (a, B, m) to oedometer curves by least squares, App. B.
 
     Fits (B-3) with :math:`x(0)=0` (``kind="force"``) or (B-8)
     (``kind="displacement"``) to one or more measured curves by
@@ -847,19 +949,21 @@ def fit_oedometer(curves, *, kind="force", k_sample=None, x0=None, monotonic_tol
         ``kind="displacement"``: ``{"psi": [m/s], "F": [N], "x": [m]}``.
         ``t`` / ``F`` must be strictly increasing and ``x`` monotonic (drops larger
         than ``monotonic_tol`` times its range raise ``ValueError``).
-    kind : {"force", "displacement"}
+    kind : {"force", "displacement"}, optional
+        Test kind.
     k_sample : float, optional
-        Known sample stiffness [N/m] (force kind); fitted when omitted.
+        Known sample stiffness (force kind); fitted when omitted [N/m].
     x0 : dict, optional
         Starting values ``{"a", "B", "m", "k_sample"}``.
-    monotonic_tol : float
-        Allowed relative non-monotonic noise in ``x``.
-    condition_limit : float
-        Jacobian condition number above which the fit is flagged.
+    monotonic_tol : float, optional
+        Allowed relative non-monotonic noise in ``x`` [-].
+    condition_limit : float, optional
+        Jacobian condition number above which the fit is flagged [-].
 
     Returns
     -------
     OedometerFit
+        Parameters, uncertainties and identifiability diagnosis.
     """
     data = _parse_curves(curves, kind, monotonic_tol)
     if k_sample is not None:

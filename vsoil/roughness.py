@@ -41,7 +41,20 @@ CONTACT_FILTERS = ("none", "a", "b", "c")
 
 
 def critical_frequency(speed, radius):
-    """Contact-patch filter frequency f_crit = V/(2r), eq (35) [Hz]."""
+    """Compute the contact-patch filter frequency f_crit = V/(2r), eq (35).
+
+    Parameters
+    ----------
+    speed : float or array_like
+        Vehicle speed :term:`V` [m/s].
+    radius : float or array_like
+        Contact radius :term:`r` [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Critical frequency f_crit [Hz].
+    """
     return np.asarray(speed, float) / (2.0 * np.asarray(radius, float))
 
 
@@ -75,7 +88,7 @@ def contact_filter_fraction(frequency, f_crit, contact_filter):
 
 
 def roughness_exponent(frequency, *, n, f_crit, contact_filter="a", n_filtered=5.0):
-    """Exponent b(f) of the roughness PSD, eq (35) [-].
+    """Compute the exponent b(f) of the roughness PSD, eq (35).
 
     Below f_crit, b = n (paper: 1.6). Above it the printed fraction is garbled;
     the readings (``contact_filter``) are
@@ -86,6 +99,29 @@ def roughness_exponent(frequency, *, n, f_crit, contact_filter="a", n_filtered=5
     - ``"none"``: b = n everywhere (reading d, "typical pasture").
 
     As printed, b keeps growing beyond n_f (paper: 5); no cap is applied.
+
+    Parameters
+    ----------
+    frequency : array_like
+        Frequency f [Hz].
+    n : float
+        Low-frequency exponent :term:`N` (paper: 1.6) [-].
+    f_crit : float
+        Contact-patch filter frequency [Hz].
+    contact_filter : {"a", "b", "c", "none"}, optional
+        Reading of the garbled fraction (see above). Default ``"a"``.
+    n_filtered : float, optional
+        Exponent n_f reached by the filter (paper: 5) [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Exponent b(f) [-].
+
+    Raises
+    ------
+    ValueError
+        If ``contact_filter`` is not one of :data:`CONTACT_FILTERS`.
     """
     if contact_filter not in CONTACT_FILTERS:
         raise ValueError(f"contact_filter must be one of {CONTACT_FILTERS}, got {contact_filter!r}")
@@ -97,17 +133,51 @@ def roughness_exponent(frequency, *, n, f_crit, contact_filter="a", n_filtered=5
 
 
 def spatial_psd(omega_spatial, *, c_sp, exponent):
-    """Spatial roughness PSD S_xx = C_sp Omega^-b, eq (34) [m^2/(cycle/m)].
+    """Compute the spatial roughness PSD S_xx = C_sp Omega^-b, eq (34).
 
-    ``omega_spatial`` is Omega [cycle/m]; ``exponent`` is b (scalar or array).
+    Parameters
+    ----------
+    omega_spatial : array_like
+        Spatial frequency Omega [cycle/m].
+    c_sp : float
+        Roughness coefficient :term:`C_sp` [m^2/(cycle/m)] at Omega = 1 cycle/m.
+    exponent : float or array_like
+        Exponent b [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Spatial PSD S_xx [m^2/(cycle/m)].
     """
     return c_sp * np.asarray(omega_spatial, float) ** (-np.asarray(exponent, float))
 
 
 def temporal_psd(frequency, *, speed, c_sp, n, radius, contact_filter="a", n_filtered=5.0):
-    """Temporal roughness PSD seen by the vehicle, eq (22) [m^2/Hz], one-sided.
+    """Compute the one-sided temporal roughness PSD seen by the vehicle, eq (22).
 
     .. math:: S_{YY}(f) = S_{xx}(f/V_{veh}) / V_{veh}
+
+    Parameters
+    ----------
+    frequency : array_like
+        Frequency f [Hz].
+    speed : float
+        Vehicle speed :term:`V` [m/s].
+    c_sp : float
+        Roughness coefficient :term:`C_sp` [m^2/(cycle/m)].
+    n : float
+        Low-frequency exponent :term:`N` [-].
+    radius : float
+        Contact radius :term:`r`, which sets f_crit [m].
+    contact_filter : {"a", "b", "c", "none"}, optional
+        Reading of the eq (35) filter, see :func:`roughness_exponent`.
+    n_filtered : float, optional
+        Exponent reached by the filter (paper: 5) [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Roughness PSD :term:`S_YY` [m^2/Hz].
     """
     f = np.asarray(frequency, float)
     b = roughness_exponent(
@@ -118,11 +188,26 @@ def temporal_psd(frequency, *, speed, c_sp, n, radius, contact_filter="a", n_fil
 
 
 def log_bin_widths(frequency):
-    """Bandwidth Delta f of each point of a frequency grid [Hz].
+    """Compute the bandwidth Delta f of each point of a frequency grid.
 
     The band of point i runs between the geometric means with its neighbours (the
     end bands mirror their inner neighbour), so the bands tile the grid's range
     on a log axis. For a log-spaced grid every band has the same relative width.
+
+    Parameters
+    ----------
+    frequency : array_like
+        Strictly increasing 1-D grid of positive frequencies [Hz].
+
+    Returns
+    -------
+    numpy.ndarray
+        Band width of each grid point :term:`Delta f` [Hz].
+
+    Raises
+    ------
+    ValueError
+        If the grid is not a strictly increasing 1-D array of positive values.
     """
     f = np.asarray(frequency, float)
     if f.ndim != 1 or f.size < 2 or np.any(np.diff(f) <= 0) or f[0] <= 0:
@@ -134,12 +219,24 @@ def log_bin_widths(frequency):
 
 
 def band_amplitude(psd, delta_f):
-    """Harmonic amplitude representing a band of a one-sided PSD, eq (23) [m].
+    r"""Compute the harmonic amplitude representing a band of a one-sided PSD, eq (23).
 
-    .. math:: Y = \\sqrt{2\\,\\Delta f\\, S_{YY}(f)}
+    .. math:: Y = \sqrt{2\,\Delta f\, S_{YY}(f)}
 
     The paper never states Delta f; vsoil uses the grid's own band widths
     (:func:`log_bin_widths`) and records them in every dataset.
+
+    Parameters
+    ----------
+    psd : array_like
+        One-sided PSD, e.g. :term:`S_YY` [m^2/Hz] (or [X^2/Hz] for a quantity X).
+    delta_f : array_like
+        Band width :term:`Delta f` [Hz].
+
+    Returns
+    -------
+    numpy.ndarray
+        Amplitude, e.g. the roughness amplitude :term:`Y` [m] (or [X]).
     """
     return np.sqrt(2.0 * np.asarray(delta_f, float) * np.asarray(psd, float))
 

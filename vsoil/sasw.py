@@ -136,15 +136,24 @@ def _noise_power(t, dt, v, w, f, noise_window):
 class PhaseVelocity:
     """SASW result for one receiver pair.
 
-    Attributes
+    Parameters
     ----------
-    f : frequencies [Hz] (rfft grid without DC)
-    delta_phi : unwrapped phase difference [rad] (nan outside the unwrapped run)
-    c : phase velocity c_R(f) [m/s] (nan where masked or non-physical)
-    valid : bool mask: passed the SNR / coherence mask and was unwrapped
-    accepted : bool mask: ``valid`` and inside the wavelength filter
-    quality : SNR (one shot, min of the two receivers) or coherence gamma^2 (shots)
-    x1, x2 : source distances [m]
+    f : numpy.ndarray
+        Frequencies, the rfft grid without DC [Hz].
+    delta_phi : numpy.ndarray
+        Unwrapped phase difference (nan outside the unwrapped run) [rad].
+    c : numpy.ndarray
+        Phase velocity c_R(f) (nan where masked or non-physical) [m/s].
+    valid : numpy.ndarray of bool
+        Passed the SNR / coherence mask and was unwrapped.
+    accepted : numpy.ndarray of bool
+        ``valid`` and inside the wavelength filter.
+    quality : numpy.ndarray
+        SNR (one shot, min of the two receivers) or coherence gamma^2 (shots) [-].
+    x1 : float
+        Source distance of the nearer receiver [m].
+    x2 : float
+        Source distance of the farther receiver [m].
     """
 
     f: np.ndarray
@@ -158,7 +167,7 @@ class PhaseVelocity:
 
     @property
     def wavelength(self):
-        """lambda_R = c_R/f [m]."""
+        """Rayleigh wavelength lambda_R = c_R/f [m]."""
         return self.c / self.f
 
 
@@ -166,45 +175,50 @@ def phase_velocity(t, v1, v2, x1, x2, *, noise_window=None, snr_min=10.0,
                    coherence_min=0.9, dynamic_range=1e-2, tukey_alpha=0.1,
                    wavelength_limits=HEISEY_WAVELENGTH_LIMITS,
                    min_source_distance=MIN_SOURCE_DISTANCE_WAVELENGTHS, max_gap=5):
-    r"""SASW phase velocity :math:`c_R(f)` between two receivers.
+    r"""Compute the SASW phase velocity c_R(f) between two receivers.
 
     Parameters
     ----------
     t : array_like
-        Uniform time axis [s], >= 16 samples.
-    v1, v2 : array_like
-        Vertical particle velocity [m/s] at ``x1`` and ``x2``; shape ``(n_samples,)``
-        (one shot) or ``(n_shots, n_samples)`` (repeated blows, same trigger).
-    x1, x2 : float
-        Source distances [m], ``0 < x1 < x2``.
+        Uniform time axis, >= 16 samples [s].
+    v1 : array_like
+        Vertical particle velocity at ``x1``; shape ``(n_samples,)`` (one shot) or
+        ``(n_shots, n_samples)`` (repeated blows, same trigger) [m/s].
+    v2 : array_like
+        Vertical particle velocity at ``x2``, same shape as ``v1`` [m/s].
+    x1 : float
+        Source distance of the nearer receiver, ``0 < x1 < x2`` [m].
+    x2 : float
+        Source distance of the farther receiver [m].
     noise_window : tuple of float, optional
         ``(t_a, t_b)`` [s], a part of the record without signal (pre-trigger). One
         shot: a frequency is kept when :math:`|V_j|^2/E|N_j|^2 \ge` ``snr_min`` at both
         receivers. Without it, one shot falls back to a dynamic-range mask
         :math:`|V_j|\ge` ``dynamic_range`` :math:`\max|V_j|`.
-    snr_min : float
-        Power signal-to-noise ratio [-] (10 -> phase noise <~ 0.3 rad).
-    coherence_min : float
+    snr_min : float, optional
+        Power signal-to-noise ratio (10 -> phase noise <~ 0.3 rad) [-].
+    coherence_min : float, optional
         Several shots: keep :math:`\gamma^2=|\sum G_{12}|^2/(\sum G_{11}\sum G_{22})\ge`
-        ``coherence_min``.
-    dynamic_range : float
-        See ``noise_window``.
-    tukey_alpha : float
+        ``coherence_min`` [-].
+    dynamic_range : float, optional
+        Amplitude fraction of the spectral maximum, see ``noise_window`` [-].
+    tukey_alpha : float, optional
         Taper fraction of the Tukey window over the whole record (as
-        :func:`vsoil.seismic.spectra_from_records`).
-    wavelength_limits : tuple of float
+        :func:`vsoil.seismic.spectra_from_records`) [-].
+    wavelength_limits : tuple of float, optional
         ``(a, b)``: accept :math:`a(x_2-x_1)\le\lambda_R\le b(x_2-x_1)`; default the
-        Heisey et al. criterion (0.5, 3).
-    min_source_distance : float or None
+        Heisey et al. criterion (0.5, 3) [receiver spacings].
+    min_source_distance : float or None, optional
         Accept only :math:`x_1\ge` ``min_source_distance`` :math:`\lambda_R`; None to
-        switch off.
-    max_gap : int
+        switch off [Rayleigh wavelengths].
+    max_gap : int, optional
         Largest run of masked bins the unwrapping may bridge; the unwrapped run stops
         at a longer gap (the phase could have advanced by :math:`>\pi` across it).
 
     Returns
     -------
     PhaseVelocity
+        Phase difference, phase velocity and masks over frequency.
 
     Notes
     -----
@@ -281,7 +295,7 @@ def _cr_over_cp(nu):
 
 
 def poisson_ratio_from_cr_cp(c_r, c_p):
-    r"""Poisson's ratio from the Rayleigh and P-wave speeds [-].
+    r"""Solve for Poisson's ratio from the Rayleigh and P-wave speeds.
 
     Solves :math:`c_R/c_P = \xi(\nu)\sqrt{(1-2\nu)/(2(1-\nu))}` for :math:`\nu`, with
     :math:`\xi=c_R/c_S` the exact root of the Rayleigh equation
@@ -289,6 +303,18 @@ def poisson_ratio_from_cr_cp(c_r, c_p):
     monotonically from 0.618 to 0, so the root is unique there (Brent's method on
     :data:`NU_BRACKET`); below :math:`\nu=0` it rises to 0.638 at :math:`\nu=-0.286`
     and falls again (0.597 at -0.99), so negative ratios are not searched.
+
+    Parameters
+    ----------
+    c_r : float
+        Rayleigh-wave speed :term:`c_R` [m/s].
+    c_p : float
+        P-wave speed :term:`c_P` [m/s].
+
+    Returns
+    -------
+    float
+        Poisson's ratio :term:`nu` [-].
 
     Raises
     ------
@@ -311,7 +337,18 @@ def poisson_ratio_from_cr_cp(c_r, c_p):
 
 
 def p_to_s_ratio(nu):
-    r""":math:`c_P/c_S=\sqrt{2(1-\nu)/(1-2\nu)}` [-]."""
+    r"""Compute the P-to-S speed ratio :math:`c_P/c_S=\sqrt{2(1-\nu)/(1-2\nu)}`.
+
+    Parameters
+    ----------
+    nu : float or array_like
+        Poisson's ratio :term:`nu` [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Ratio c_P/c_S [-].
+    """
     nu = np.asarray(nu, float)
     return np.sqrt(2.0 * (1.0 - nu) / (1.0 - 2.0 * nu))
 
@@ -321,16 +358,32 @@ def p_to_s_ratio(nu):
 class SurveyWaveSpeeds:
     """Result of :func:`wave_speeds_from_survey`.
 
-    Attributes
+    Parameters
     ----------
-    c_r, c_r_std : Rayleigh speed (band median) and standard error [m/s]
-    c_s, c_s_std : shear-wave speed [m/s]
-    c_p, c_p_std : P-wave speed [m/s] (from nu, or the given value)
-    nu, nu_std : Poisson's ratio [-]
-    nu_source : ``"assumed"`` or ``"from c_p"``
-    band : frequency band [Hz]
-    points : number of accepted c_R(f) values pooled
-    pairs : list of :class:`PhaseVelocity`, one per receiver pair
+    c_r : float
+        Rayleigh-wave speed :term:`c_R`, band median [m/s].
+    c_r_std : float
+        Its standard error [m/s].
+    c_s : float
+        Shear-wave speed :term:`c_S` [m/s].
+    c_s_std : float
+        Its standard uncertainty [m/s].
+    c_p : float
+        P-wave speed :term:`c_P` (from nu, or the given value) [m/s].
+    c_p_std : float
+        Its standard uncertainty [m/s].
+    nu : float
+        Poisson's ratio :term:`nu` [-].
+    nu_std : float
+        Its standard uncertainty [-].
+    nu_source : str
+        ``"assumed"`` or ``"from c_p"``.
+    band : tuple
+        Frequency band of the median [Hz].
+    points : int
+        Number of accepted c_R(f) values pooled.
+    pairs : list
+        :class:`PhaseVelocity`, one per receiver pair.
     """
 
     c_r: float
@@ -348,7 +401,7 @@ class SurveyWaveSpeeds:
 
 
 def robust_speed(pairs, band):
-    r"""Band median of the accepted :math:`c_R(f)` of several pairs and its standard error.
+    r"""Compute the band median of the accepted c_R(f) of several pairs and its standard error.
 
     :math:`\hat c=\mathrm{median}(c_i)`,
     :math:`\sigma_{\hat c}=1.2533\cdot1.4826\,\mathrm{MAD}/\sqrt n` (asymptotic standard
@@ -357,10 +410,26 @@ def robust_speed(pairs, band):
     this can be a lower bound; for the example site a Monte Carlo over 100 noise seeds
     gives a scatter of 0.0038 m/s against a stated 0.0039 m/s (docs/site_inputs.md).
 
+    Parameters
+    ----------
+    pairs : sequence of PhaseVelocity
+        Results of :func:`phase_velocity`.
+    band : tuple of float
+        ``(f_lo, f_hi)`` of the median [Hz].
+
     Returns
     -------
-    (float, float, int)
-        Median [m/s], its standard error [m/s], number of values.
+    median : float
+        Median phase velocity [m/s].
+    std_error : float
+        Its standard error [m/s].
+    count : int
+        Number of values pooled.
+
+    Raises
+    ------
+    ValueError
+        If the band is invalid or holds fewer than 3 accepted values.
     """
     lo, hi = float(band[0]), float(band[1])
     if not 0 < lo < hi:
@@ -378,27 +447,29 @@ def robust_speed(pairs, band):
 
 def wave_speeds_from_survey(t, records, offsets, *, band, poisson_ratio=None, c_p=None,
                             c_p_std=0.0, pairs="all", **kwargs):
-    r"""Site :math:`c_R`, :math:`c_S`, :math:`c_P` from a surface-wave shot on a line.
+    r"""Derive the site's c_R, c_S and c_P from a surface-wave shot on a line.
 
     Parameters
     ----------
     t : array_like
         Uniform time axis [s].
     records : array_like
-        Shape ``(n_receivers, n_samples)`` [m/s] (as :func:`vsoil.seismic.read_geophone_csv`).
+        Particle velocities, shape ``(n_receivers, n_samples)`` (as
+        :func:`vsoil.io.readers.read_geophone_csv` returns them) [m/s].
     offsets : array_like
         Source distances [m], one per record, distinct and > 0.
     band : tuple of float
         ``(f_lo, f_hi)`` [Hz] of the homogeneous-site median.
     poisson_ratio : float, optional
-        Assumed :math:`\nu`: :math:`c_S=c_R/\xi(\nu)`, :math:`c_P=c_S\sqrt{2(1-\nu)/(1-2\nu)}`.
+        Assumed :math:`\nu`: :math:`c_S=c_R/\xi(\nu)`,
+        :math:`c_P=c_S\sqrt{2(1-\nu)/(1-2\nu)}` [-].
     c_p : float, optional
         Measured P-wave speed [m/s]: :math:`\nu` from :math:`c_R/c_P`
         (:func:`poisson_ratio_from_cr_cp`), then :math:`c_S=c_R/\xi(\nu)`. Exactly one of
         ``poisson_ratio`` and ``c_p`` is required.
-    c_p_std : float
-        Standard uncertainty of ``c_p`` [m/s], propagated with that of :math:`c_R`.
-    pairs : {"all", "adjacent"}
+    c_p_std : float, optional
+        Standard uncertainty of ``c_p``, propagated with that of :math:`c_R` [m/s].
+    pairs : {"all", "adjacent"}, optional
         Receiver pairs used: every pair :math:`i<j` or neighbours only.
     **kwargs
         Passed to :func:`phase_velocity` (``noise_window``, ``snr_min``,

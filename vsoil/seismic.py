@@ -40,14 +40,19 @@ class NearFieldWarning(UserWarning):
 
 
 def rayleigh_wavelength(f, c_r):
-    r"""Rayleigh wavelength :math:`\lambda_R = c_R/f` [m].
+    r"""Compute the Rayleigh wavelength :math:`\lambda_R = c_R/f`.
 
     Parameters
     ----------
     f : array_like
-        Frequency [Hz], > 0.
+        Frequency, > 0 [Hz].
     c_r : float
-        Rayleigh speed [m/s].
+        Rayleigh-wave speed :term:`c_R` [m/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        Wavelength lambda_R [m].
     """
     return _positive_scalar("c_r", c_r) / positive("f", series("f", f, promote_scalar=True))
 
@@ -58,6 +63,17 @@ def check_near_field(x1, f_min, c_r, *, factor=1.0):
     Eq (C-1) and (47) are far-field laws; within about one Rayleigh wavelength of
     the source the body waves and the near-field terms of Lamb's solution bias
     :math:`\alpha`.
+
+    Parameters
+    ----------
+    x1 : float
+        Distance of the nearer receiver from the source [m].
+    f_min : float
+        Lowest frequency used [Hz].
+    c_r : float
+        Rayleigh-wave speed :term:`c_R` [m/s].
+    factor : float, optional
+        Number of Rayleigh wavelengths that count as far field [-].
 
     Returns
     -------
@@ -78,7 +94,7 @@ def check_near_field(x1, f_min, c_r, *, factor=1.0):
 
 
 def attenuation_from_spectra(f, v1, v2, x1, x2, spreading_exponent=-0.5, *, c_r=None):
-    r"""Material attenuation coefficient from two receivers, eq (C-1) [1/m].
+    r"""Compute the material attenuation coefficient from two receivers, eq (C-1).
 
     .. math:: \alpha(f) = \frac{1}{x_2-x_1}\left[\ln\frac{v_1(f)}{v_2(f)}
               + n\,\ln\frac{x_2}{x_1}\right],
@@ -90,22 +106,27 @@ def attenuation_from_spectra(f, v1, v2, x1, x2, spreading_exponent=-0.5, *, c_r=
     ----------
     f : array_like
         Frequencies [Hz], > 0.
-    v1, v2 : array_like
-        Amplitude spectra (magnitudes) at :math:`x_1`, :math:`x_2` [m/s per Hz, or
-        any common unit], > 0, same length as ``f``.
-    x1, x2 : float
-        Source-receiver distances [m], ``0 < x1 < x2``.
-    spreading_exponent : float
-        :math:`n`: -1/2 cylindrical spreading of surface waves (default, reading (a)
-        of EQUATIONS.md); 2 and -2 are the other readings of the garbled glyph.
+    v1 : array_like
+        Amplitude spectrum (magnitude) at :math:`x_1`, > 0, same length as ``f``
+        [m/s per Hz, or any unit shared with ``v2``].
+    v2 : array_like
+        Amplitude spectrum at :math:`x_2`, > 0 [unit of ``v1``].
+    x1 : float
+        Source distance of the nearer receiver, ``0 < x1 < x2`` [m].
+    x2 : float
+        Source distance of the farther receiver [m].
+    spreading_exponent : float, optional
+        Exponent :math:`n`: -1/2 cylindrical spreading of surface waves (default,
+        reading (a) of EQUATIONS.md); 2 and -2 are the other readings of the
+        garbled glyph [-].
     c_r : float, optional
-        Rayleigh speed [m/s]; when given, :func:`check_near_field` is applied at
-        the lowest frequency.
+        Rayleigh-wave speed :term:`c_R`; when given, :func:`check_near_field` is
+        applied at the lowest frequency [m/s].
 
     Returns
     -------
     numpy.ndarray
-        :math:`\alpha(f)` [1/m]; positive for material damping.
+        Attenuation :math:`\alpha(f)`, positive for material damping [1/m].
     """
     f = positive("f", series("f", f, promote_scalar=True))
     v1 = series("v1", v1, promote_scalar=True)
@@ -127,7 +148,7 @@ def attenuation_from_spectra(f, v1, v2, x1, x2, spreading_exponent=-0.5, *, c_r=
 
 
 def loss_factor_from_attenuation(alpha, f, c_r):
-    r"""Loss factor from the attenuation coefficient, eq (C-2) [-].
+    r"""Compute the loss factor from the attenuation coefficient, eq (C-2).
 
     .. math:: \eta(f) = \frac{2\alpha(f)}{k(f)},\qquad k(f)=\frac{2\pi f}{c_R}
 
@@ -138,14 +159,14 @@ def loss_factor_from_attenuation(alpha, f, c_r):
     alpha : array_like
         Attenuation [1/m].
     f : array_like
-        Frequency [Hz], > 0.
+        Frequency, > 0 [Hz].
     c_r : float
-        Rayleigh speed [m/s], > 0.
+        Rayleigh-wave speed :term:`c_R`, > 0 [m/s].
 
     Returns
     -------
     numpy.ndarray
-        :math:`\eta(f)` [-].
+        Loss factor :term:`eta` (f) [-].
     """
     f = positive("f", series("f", f, promote_scalar=True))
     alpha = series("alpha", alpha, promote_scalar=True)
@@ -156,7 +177,22 @@ def loss_factor_from_attenuation(alpha, f, c_r):
 
 
 def attenuation_from_loss_factor(eta, f, c_r):
-    r"""Inverse of eq (C-2): :math:`\alpha = \eta k/2 = \pi f\eta/c_R` [1/m]."""
+    r"""Invert eq (C-2): :math:`\alpha = \eta k/2 = \pi f\eta/c_R`.
+
+    Parameters
+    ----------
+    eta : float or array_like
+        Loss factor :term:`eta`, scalar or over ``f`` [-].
+    f : array_like
+        Frequency, > 0 [Hz].
+    c_r : float
+        Rayleigh-wave speed :term:`c_R` [m/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        Attenuation alpha(f) [1/m].
+    """
     f = positive("f", series("f", f, promote_scalar=True))
     eta = np.broadcast_to(np.asarray(eta, float), f.shape)
     return eta * np.pi * f / _positive_scalar("c_r", c_r)
@@ -166,15 +202,22 @@ def attenuation_from_loss_factor(eta, f, c_r):
 class MFit:
     """Result of :func:`fit_m_from_loss_factor`.
 
-    Attributes
+    Parameters
     ----------
-    m : rheological exponent, 1 - slope [-]
-    m_std : its standard uncertainty [-]
-    slope : log-log slope of eta(f) [-]
-    eta_ref : fitted eta at f_ref [-]
-    f_ref : reference frequency (geometric mean of f) [Hz]
-    residual_std : rms residual of ln eta [-]
-    n : number of points
+    m : float
+        Rheological exponent :term:`m`, 1 - slope [-].
+    m_std : float
+        Its standard uncertainty [-].
+    slope : float
+        Log-log slope of eta(f) [-].
+    eta_ref : float
+        Fitted eta at f_ref [-].
+    f_ref : float
+        Reference frequency (geometric mean of f) [Hz].
+    residual_std : float
+        RMS residual of ln eta [-].
+    n : int
+        Number of points.
     """
 
     m: float
@@ -186,12 +229,23 @@ class MFit:
     n: int
 
     def eta(self, f):
-        """Fitted loss factor at frequencies ``f`` [Hz] [-]."""
+        """Evaluate the fitted loss factor.
+
+        Parameters
+        ----------
+        f : array_like
+            Frequency [Hz].
+
+        Returns
+        -------
+        numpy.ndarray
+            Fitted loss factor :term:`eta` [-].
+        """
         return self.eta_ref * (np.asarray(f, float) / self.f_ref) ** self.slope
 
 
 def fit_m_from_loss_factor(f, eta):
-    r"""Rheological exponent :math:`m` from the frequency dependence of :math:`\eta`, eq (C-6).
+    r"""Fit the rheological exponent m to the frequency dependence of eta, eq (C-6).
 
     Least-squares line through :math:`(\ln f,\ln\eta)`:
 
@@ -203,13 +257,19 @@ def fit_m_from_loss_factor(f, eta):
     Parameters
     ----------
     f : array_like
-        Frequencies [Hz], > 0, at least 3 distinct values.
+        Frequencies, > 0, at least 3 distinct values [Hz].
     eta : array_like
-        Loss factors [-], > 0.
+        Loss factors, > 0 [-].
 
     Returns
     -------
     MFit
+        Fitted m, its uncertainty and the fitted line.
+
+    Raises
+    ------
+    ValueError
+        If some eta <= 0 or there are fewer than 3 distinct frequencies.
     """
     f = positive("f", series("f", f, promote_scalar=True))
     eta = series("eta", eta, promote_scalar=True)
@@ -239,8 +299,21 @@ def fit_m_from_loss_factor(f, eta):
 
 @dataclass
 class SeismicMResult:
-    """Result of :func:`m_from_spectra`: ``f`` [Hz], ``alpha`` [1/m], ``eta`` [-],
-    ``fit`` (:class:`MFit`), ``near_field`` (bool)."""
+    """Result of :func:`m_from_spectra`.
+
+    Parameters
+    ----------
+    f : numpy.ndarray
+        Frequencies used [Hz].
+    alpha : numpy.ndarray
+        Attenuation, eq (C-1) [1/m].
+    eta : numpy.ndarray
+        Loss factor, eq (C-2) [-].
+    fit : MFit
+        Fit of m, eq (C-6).
+    near_field : bool
+        Whether the near-field warning was issued.
+    """
 
     f: np.ndarray
     alpha: np.ndarray
@@ -250,21 +323,37 @@ class SeismicMResult:
 
 
 def m_from_spectra(f, v1, v2, x1, x2, c_r, *, f_range=None, spreading_exponent=-0.5):
-    r"""Eqs (C-1), (C-2), (C-6) in sequence: spectra at two offsets -> :math:`m`.
+    r"""Apply eqs (C-1), (C-2), (C-6) in sequence: spectra at two offsets -> m.
 
     Parameters
     ----------
-    f, v1, v2, x1, x2, spreading_exponent
-        As :func:`attenuation_from_spectra` (``f == 0``, the FFT DC bin, is dropped).
+    f : array_like
+        Frequencies, >= 0; ``f == 0``, the FFT DC bin, is dropped [Hz].
+    v1 : array_like
+        Amplitude spectrum at ``x1`` [m/s per Hz, or any unit shared with ``v2``].
+    v2 : array_like
+        Amplitude spectrum at ``x2`` [unit of ``v1``].
+    x1 : float
+        Source distance of the nearer receiver [m].
+    x2 : float
+        Source distance of the farther receiver [m].
     c_r : float
-        Rayleigh speed [m/s].
+        Rayleigh-wave speed :term:`c_R` [m/s].
     f_range : tuple of float, optional
-        Band ``(f_lo, f_hi)`` [Hz] used for the fit; the near-field check uses its
-        lowest frequency.
+        Band ``(f_lo, f_hi)`` used for the fit; the near-field check uses its
+        lowest frequency [Hz].
+    spreading_exponent : float, optional
+        As :func:`attenuation_from_spectra` [-].
 
     Returns
     -------
     SeismicMResult
+        Attenuation, loss factor and the fit of m.
+
+    Raises
+    ------
+    ValueError
+        If the inputs are inconsistent or the band keeps fewer than 3 frequencies.
     """
     f = series("f", f, promote_scalar=True)
     if np.any(f < 0):
@@ -290,7 +379,7 @@ def m_from_spectra(f, v1, v2, x1, x2, c_r, *, f_range=None, spreading_exponent=-
 
 
 def surface_wave_amplitude(f, x, *, c_r, eta, spreading_exponent=-0.5, source=1.0, x_ref=1.0):
-    r"""Forward model of eq (C-1)/(C-2): surface-wave amplitude at distance ``x``.
+    r"""Compute the surface-wave amplitude at distance ``x``, the forward model of eqs (C-1)/(C-2).
 
     .. math:: |v(x,f)| = S(f)\left(\frac{x}{x_{ref}}\right)^{n}
               e^{-\alpha(f)x},\qquad \alpha=\frac{\pi f\,\eta(f)}{c_R}
@@ -306,13 +395,18 @@ def surface_wave_amplitude(f, x, *, c_r, eta, spreading_exponent=-0.5, source=1.
     c_r : float
         Rayleigh speed [m/s].
     eta : array_like or callable
-        Loss factor [-], array over ``f`` or a function of ``f``.
-    spreading_exponent : float
-        :math:`n` (default -1/2).
-    source : array_like
+        Loss factor, array over ``f`` or a function of ``f`` [-].
+    spreading_exponent : float, optional
+        Spreading exponent :math:`n` (default -1/2) [-].
+    source : array_like, optional
         Source spectrum :math:`S(f)` [m/s per Hz].
-    x_ref : float
+    x_ref : float, optional
         Reference distance [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Amplitude spectrum at ``x`` [unit of ``source``].
     """
     f = positive("f", series("f", f, promote_scalar=True))
     x = _positive_scalar("x", x)
@@ -323,7 +417,7 @@ def surface_wave_amplitude(f, x, *, c_r, eta, spreading_exponent=-0.5, source=1.
 
 def synthetic_geophone_records(t, offsets, *, c_r, eta, source_spectrum, spreading_exponent=-0.5,
                                t0=0.0):
-    r"""Synthetic surface-wave velocity records from a point source (for tests and demos).
+    r"""Synthesise surface-wave velocity records from a point source (for tests and demos).
 
     Each record is the inverse real FFT of
     :math:`S(f)\,(x)^{n}e^{-\alpha(f)x}e^{-i2\pi f(t_0+x/c_R)}` (non-dispersive
@@ -340,10 +434,10 @@ def synthetic_geophone_records(t, offsets, *, c_r, eta, source_spectrum, spreadi
     eta : callable
         Loss factor as a function of frequency [Hz] -> [-].
     source_spectrum : callable
-        Source spectrum as a function of frequency (complex allowed).
-    spreading_exponent : float
-        :math:`n`.
-    t0 : float
+        Source spectrum as a function of frequency (complex allowed) [m/s per Hz].
+    spreading_exponent : float, optional
+        Spreading exponent :math:`n` [-].
+    t0 : float, optional
         Source time [s].
 
     Returns
@@ -368,7 +462,23 @@ def synthetic_geophone_records(t, offsets, *, c_r, eta, source_spectrum, spreadi
 
 
 def uniform_time_step(t):
-    """Time step [s] of a strictly increasing, uniformly sampled record time axis ``t`` [s]."""
+    """Return the time step of a strictly increasing, uniformly sampled record time axis.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Time axis, at least :data:`MIN_RECORD_SAMPLES` samples [s].
+
+    Returns
+    -------
+    float
+        Time step [s].
+
+    Raises
+    ------
+    ValueError
+        If ``t`` is too short, not strictly increasing or not uniform.
+    """
     if t.size < MIN_RECORD_SAMPLES:
         raise ValueError(f"t has {t.size} samples; at least {MIN_RECORD_SAMPLES} are needed")
     d = np.diff(t)
@@ -407,7 +517,7 @@ def tukey_window(n, alpha):
 
 
 def spectra_from_records(t, records, offsets, *, window="tukey", tukey_alpha=0.1, nfft=None):
-    r"""Amplitude spectra of geophone records by a windowed FFT (App. C).
+    r"""Compute the amplitude spectra of geophone records by a windowed FFT (App. C).
 
     .. math:: V_j(f) = \Delta t\,\Big|\sum_n w_n\,v_j(t_n)\,e^{-i2\pi f t_n}\Big|
 
@@ -427,9 +537,10 @@ def spectra_from_records(t, records, offsets, *, window="tukey", tukey_alpha=0.1
         Particle velocities, shape ``(n_receivers, len(t))`` [m/s].
     offsets : array_like
         Source-receiver distances [m], one per record, > 0.
-    window : {"tukey", "hann", "boxcar"}
-    tukey_alpha : float
-        Taper fraction of the Tukey window.
+    window : {"tukey", "hann", "boxcar"}, optional
+        Window applied to every record.
+    tukey_alpha : float, optional
+        Taper fraction of the Tukey window [-].
     nfft : int, optional
         FFT length (zero padding), >= len(t).
 
@@ -438,7 +549,7 @@ def spectra_from_records(t, records, offsets, *, window="tukey", tukey_alpha=0.1
     f : numpy.ndarray
         Frequencies [Hz] (``rfftfreq``, including 0).
     amplitudes : numpy.ndarray
-        Shape ``(n_receivers, len(f))``.
+        Amplitude spectra, shape ``(n_receivers, len(f))`` [m/s per Hz].
     offsets : numpy.ndarray
         The offsets [m].
     """

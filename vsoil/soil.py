@@ -30,10 +30,29 @@ KN_PER_M3 = 1.0e3
 
 
 def check_wave_speeds(c_p, c_s, *, allow_negative_poisson=False):
-    """Validate a P/S wave-speed pair and return them as float arrays [m/s].
+    """Validate a P/S wave-speed pair and return it as float arrays.
 
-    Raises ``ValueError`` when c_S >= c_P (no elastic solid), or when
-    c_P/c_S < sqrt(2) (negative Poisson's ratio), unless explicitly allowed.
+    Parameters
+    ----------
+    c_p : float or array_like
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float or array_like
+        S-wave speed :term:`c_S` [m/s].
+    allow_negative_poisson : bool, optional
+        Accept 1 < c_P/c_S < sqrt(2), i.e. a negative Poisson's ratio. Default False.
+
+    Returns
+    -------
+    c_p : numpy.ndarray
+        P-wave speed [m/s].
+    c_s : numpy.ndarray
+        S-wave speed [m/s].
+
+    Raises
+    ------
+    ValueError
+        If a speed is not finite and positive, if c_S >= c_P (no elastic solid), or
+        if c_P/c_S < sqrt(2) (negative Poisson's ratio) unless explicitly allowed.
     """
     c_p = positive("c_p", c_p)
     c_s = positive("c_s", c_s)
@@ -48,20 +67,53 @@ def check_wave_speeds(c_p, c_s, *, allow_negative_poisson=False):
 
 
 def poisson_ratio(c_p, c_s):
-    """Poisson's ratio from the wave speeds, eq (3) [-].
+    r"""Compute Poisson's ratio from the wave speeds, eq (3).
 
-    .. math:: \\nu = \\frac{c_P^2 - 2 c_S^2}{2 (c_P^2 - c_S^2)}
+    .. math:: \nu = \frac{c_P^2 - 2 c_S^2}{2 (c_P^2 - c_S^2)}
+
+    Parameters
+    ----------
+    c_p : float or array_like
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float or array_like
+        S-wave speed :term:`c_S` [m/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        Poisson's ratio :term:`nu` [-].
     """
     c_p, c_s = np.asarray(c_p, float), np.asarray(c_s, float)
     return (c_p**2 - 2.0 * c_s**2) / (2.0 * (c_p**2 - c_s**2))
 
 
 def compaction_strain_proctor(dry_unit_weight, max_dry_unit_weight, blows=PROCTOR_BLOWS):
-    """Compaction strain per Proctor blow, eq (1) [-].
+    r"""Compute the compaction strain per Proctor blow, eq (1).
 
-    .. math:: \\varepsilon_{c,proc} = (1 - \\gamma_d/\\gamma_{d,max}) / \\sqrt{125}
+    .. math:: \varepsilon_{c,proc} = (1 - \gamma_d/\gamma_{d,max}) / \sqrt{125}
 
     The two specific weights only enter as a ratio, so any common unit works.
+
+    Parameters
+    ----------
+    dry_unit_weight : float or array_like
+        Dry specific weight gamma_d [kN/m^3, or any unit shared with the maximum].
+    max_dry_unit_weight : float or array_like
+        Maximum dry specific weight of the modified Proctor test gamma_d,max
+        [same unit as ``dry_unit_weight``].
+    blows : int, optional
+        Number of Proctor blows of equal energy (paper: 125).
+
+    Returns
+    -------
+    numpy.ndarray
+        Compaction strain per blow :term:`eps_c` [-].
+
+    Raises
+    ------
+    ValueError
+        If a specific weight is not finite and positive, or if the soil is denser
+        than its Proctor maximum.
     """
     gd = positive("dry_unit_weight", dry_unit_weight)
     gmax = positive("max_dry_unit_weight", max_dry_unit_weight)
@@ -74,16 +126,31 @@ def compaction_strain_proctor(dry_unit_weight, max_dry_unit_weight, blows=PROCTO
 
 
 def rayleigh_speed_ratio(nu):
-    """Exact Rayleigh-to-shear speed ratio c_R/c_S for Poisson's ratio ``nu`` [-].
+    r"""Compute the exact Rayleigh-to-shear speed ratio c_R/c_S for a Poisson's ratio.
 
-    Root in (0, 1) of the Rayleigh cubic in :math:`\\xi = (c_R/c_S)^2`,
+    Root in (0, 1) of the Rayleigh cubic in :math:`\xi = (c_R/c_S)^2`,
 
-    .. math:: \\xi^3 - 8\\xi^2 + (24 - 16/\\kappa^2)\\xi - 16(1 - 1/\\kappa^2) = 0,
-       \\qquad \\kappa^2 = (c_P/c_S)^2 = \\frac{2(1-\\nu)}{1-2\\nu},
+    .. math:: \xi^3 - 8\xi^2 + (24 - 16/\kappa^2)\xi - 16(1 - 1/\kappa^2) = 0,
+       \qquad \kappa^2 = (c_P/c_S)^2 = \frac{2(1-\nu)}{1-2\nu},
 
     which is eq (11), C(zeta) = 0, rationalised (zeta_0 = kappa / sqrt(xi)).
     The cubic is negative at 0 and equals 1 at xi = 1, and has a single root
     there for -1 < nu < 1/2. Solved by vectorised bisection and Newton polish.
+
+    Parameters
+    ----------
+    nu : float or array_like
+        Poisson's ratio :term:`nu`, in (-1, 0.5) [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Ratio c_R/c_S [-].
+
+    Raises
+    ------
+    ValueError
+        If ``nu`` lies outside (-1, 0.5).
     """
     nu = np.asarray(nu, dtype=float)
     if np.any(nu <= -1) or np.any(nu >= 0.5):
@@ -108,13 +175,41 @@ def rayleigh_speed_ratio(nu):
 
 
 def rayleigh_speed(c_p, c_s):
-    """Rayleigh surface-wave speed c_R = c_P / zeta_0, the root of eq (11) [m/s]."""
+    """Compute the Rayleigh surface-wave speed c_R = c_P / zeta_0, the root of eq (11).
+
+    Parameters
+    ----------
+    c_p : float or array_like
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float or array_like
+        S-wave speed :term:`c_S` [m/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        Rayleigh-wave speed :term:`c_R` [m/s].
+    """
     c_p, c_s = check_wave_speeds(c_p, c_s, allow_negative_poisson=True)
     return c_s * rayleigh_speed_ratio(poisson_ratio(c_p, c_s))
 
 
 def rayleigh_speed_viktorov(c_s, nu):
-    """Viktorov's approximation c_R ~ c_S (0.87 + 1.12 nu)/(1 + nu) [m/s] ([2])."""
+    r"""Approximate the Rayleigh-wave speed with Viktorov's formula ([2]).
+
+    .. math:: c_R \approx c_S \frac{0.87 + 1.12\nu}{1 + \nu}
+
+    Parameters
+    ----------
+    c_s : float or array_like
+        S-wave speed :term:`c_S` [m/s].
+    nu : float or array_like
+        Poisson's ratio :term:`nu` [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Approximate Rayleigh-wave speed :term:`c_R` [m/s].
+    """
     nu = np.asarray(nu, float)
     return np.asarray(c_s, float) * (0.87 + 1.12 * nu) / (1.0 + nu)
 
@@ -123,19 +218,34 @@ def rayleigh_speed_viktorov(c_s, nu):
 class SoilProperties:
     """Derived soil properties, all SI.
 
-    Attributes
+    Parameters
     ----------
-    rho : density [kg/m^3], eq (2)
-    nu : Poisson's ratio [-], eq (3)
-    G : shear modulus [Pa], eq (4)
-    E : Young's modulus [Pa], eq (5)
-    D : constrained (P-wave) modulus [Pa], eq (6); equals rho c_P^2
-    eps_c : compaction strain per Proctor blow [-], eq (1)
-    eps_e : elastic strain per Proctor blow [-], eq (7)
-    sigma_proc : peak stress per blow [Pa], eq (7)
-    E_e : elastic strain energy per blow [J/m^3], eq (8)
-    eta : high-strain compaction loss factor [-], eq (9)
-    c_p, c_s, c_r : P, S and Rayleigh wave speeds [m/s]
+    rho : numpy.ndarray
+        Density :term:`rho`, eq (2) [kg/m^3].
+    nu : numpy.ndarray
+        Poisson's ratio :term:`nu`, eq (3) [-].
+    G : numpy.ndarray
+        Shear modulus, eq (4) [Pa].
+    E : numpy.ndarray
+        Young's modulus, eq (5) [Pa].
+    D : numpy.ndarray
+        Constrained (P-wave) modulus, eq (6); equals rho c_P^2 [Pa].
+    eps_c : numpy.ndarray
+        Compaction strain per Proctor blow :term:`eps_c`, eq (1) [-].
+    eps_e : numpy.ndarray
+        Elastic strain per Proctor blow :term:`eps_e`, eq (7) [-].
+    sigma_proc : numpy.ndarray
+        Peak stress per blow, eq (7) [Pa].
+    E_e : numpy.ndarray
+        Elastic strain energy per blow, eq (8) [J/m^3].
+    eta : numpy.ndarray
+        High-strain compaction loss factor :term:`eta`, eq (9) [-].
+    c_p : numpy.ndarray
+        P-wave speed :term:`c_P` [m/s].
+    c_s : numpy.ndarray
+        S-wave speed :term:`c_S` [m/s].
+    c_r : numpy.ndarray
+        Rayleigh-wave speed :term:`c_R` [m/s].
     """
 
     rho: np.ndarray
@@ -166,32 +276,52 @@ def characterize(
     g=G_PAPER,
     allow_negative_poisson=False,
 ):
-    """Soil characterization from Proctor and seismic inputs, eqs (1)-(9).
+    r"""Characterise a soil from its Proctor and seismic inputs, eqs (1)-(9).
 
     Parameters
     ----------
-    water_content : water content w [%]
-    dry_unit_weight, max_dry_unit_weight : gamma_d, gamma_d,max [kN/m^3]
-    c_p, c_s : P- and S-wave speeds [m/s]
-    density_reading : ``"wet"`` (default) uses gamma = gamma_d (1 + w/100) in
-        eq (2) — the paper's "in-situ specific weight" and the reading that gives
-        its eta = 2.25 and 0.45; ``"dry"`` uses gamma_d.
-    specific_energy : Proctor specific energy per blow E_c,proc [J/m^3]
-    blows : number of Proctor blows [-]
-    g : gravitational acceleration [m/s^2] (paper: 9.8)
+    water_content : float or array_like
+        Water content w [%].
+    dry_unit_weight : float or array_like
+        Dry specific weight gamma_d [kN/m^3].
+    max_dry_unit_weight : float or array_like
+        Maximum dry specific weight of the modified Proctor test gamma_d,max [kN/m^3].
+    c_p : float or array_like
+        P-wave speed :term:`c_P` [m/s].
+    c_s : float or array_like
+        S-wave speed :term:`c_S` [m/s].
+    density_reading : {"wet", "dry"}, optional
+        ``"wet"`` (default) uses gamma = gamma_d (1 + w/100) in eq (2), the paper's
+        "in-situ specific weight" and the reading that gives its eta = 2.25 and
+        0.45; ``"dry"`` uses gamma_d.
+    specific_energy : float, optional
+        Proctor specific energy per blow E_c,proc [J/m^3].
+    blows : int, optional
+        Number of Proctor blows (paper: 125).
+    g : float, optional
+        Gravitational acceleration (paper: 9.8) [m/s^2].
+    allow_negative_poisson : bool, optional
+        Accept wave speeds that imply a negative Poisson's ratio. Default False.
 
     Returns
     -------
     SoilProperties
+        The derived properties, each in SI units.
+
+    Raises
+    ------
+    ValueError
+        If an input is out of range, or if the soil is already fully compacted
+        (gamma_d = gamma_d,max gives a zero loss factor).
 
     Notes
     -----
     .. math::
-       \\rho = \\gamma/g,\\quad G = \\rho c_S^2,\\quad E = 2(1+\\nu)G,\\quad
-       D = \\frac{E(1-\\nu)}{(1+\\nu)(1-2\\nu)} = \\rho c_P^2,\\\\
-       \\varepsilon_{e} = \\frac{E_{c}}{D\\varepsilon_{c}},\\quad
-       E_{e} = \\frac{E_c^2}{2D\\varepsilon_c^2},\\quad
-       \\eta = \\frac{E_c}{2\\pi E_e} = \\frac{D\\varepsilon_c^2}{\\pi E_c}
+       \rho = \gamma/g,\quad G = \rho c_S^2,\quad E = 2(1+\nu)G,\quad
+       D = \frac{E(1-\nu)}{(1+\nu)(1-2\nu)} = \rho c_P^2,\\
+       \varepsilon_{e} = \frac{E_{c}}{D\varepsilon_{c}},\quad
+       E_{e} = \frac{E_c^2}{2D\varepsilon_c^2},\quad
+       \eta = \frac{E_c}{2\pi E_e} = \frac{D\varepsilon_c^2}{\pi E_c}
     """
     w = np.asarray(water_content, dtype=float)
     if not np.all(np.isfinite(w)) or np.any(w < 0):

@@ -22,41 +22,97 @@ MODELS = ("rigid_wheel", "unsuspended_rigid", "unsuspended_tire", "quarter_car")
 
 
 def suspension_stiffness(sprung_mass, suspension_frequency):
-    """Suspension stiffness from its natural frequency, eq (20) [N/m].
+    r"""Compute the suspension stiffness from its natural frequency, eq (20).
 
-    .. math:: k_{susp} = 4\\pi^2 M_S f_{susp}^2
+    .. math:: k_{susp} = 4\pi^2 M_S f_{susp}^2
+
+    Parameters
+    ----------
+    sprung_mass : float or array_like
+        Sprung mass M_S [kg].
+    suspension_frequency : float or array_like
+        Suspension natural frequency f_susp [Hz].
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Suspension stiffness k_susp [N/m].
     """
     return 4.0 * np.pi**2 * sprung_mass * suspension_frequency**2
 
 
 def suspension_damping(sprung_mass, suspension_frequency, damping_ratio):
-    """Suspension damping coefficient from the damping ratio, eq (21) [N s/m].
+    r"""Compute the suspension damping coefficient from the damping ratio, eq (21).
 
-    .. math:: C_{susp} = 4\\pi \\zeta_{susp} M_S f_{susp} = 2\\zeta_{susp}\\sqrt{k_{susp} M_S}
+    .. math:: C_{susp} = 4\pi \zeta_{susp} M_S f_{susp} = 2\zeta_{susp}\sqrt{k_{susp} M_S}
+
+    Parameters
+    ----------
+    sprung_mass : float or array_like
+        Sprung mass M_S [kg].
+    suspension_frequency : float or array_like
+        Suspension natural frequency f_susp [Hz].
+    damping_ratio : float or array_like
+        Suspension damping ratio zeta_susp [-].
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Suspension damping coefficient C_susp [N s/m].
     """
     return 4.0 * np.pi * damping_ratio * sprung_mass * suspension_frequency
 
 
 def rigid_mass_stiffness(omega, mass):
-    """Models 1 and 2, eqs (15)-(16): K_veh = -M omega^2 [N/m].
+    r"""Compute the dynamic stiffness of a rigid mass, models 1 and 2, eqs (15)-(16).
 
-    ``mass`` is M_U (rigid wheel and half-axle, model 1) or M_veh (unsuspended
-    vehicle on rigid wheels, model 2) [kg]. The printed minus sign is lost in the
-    extraction; it is required for a mass under e^{+i omega t}.
+    .. math:: K_{veh} = -M \omega^2
+
+    The printed minus sign is lost in the extraction; it is required for a mass
+    under e^{+i omega t}.
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency :term:`omega` [rad/s].
+    mass : float
+        M_U (rigid wheel and half-axle, model 1) or M_veh (unsuspended vehicle on
+        rigid wheels, model 2) [kg].
+
+    Returns
+    -------
+    numpy.ndarray
+        Vehicle dynamic stiffness :term:`K_veh`, complex [N/m].
     """
     return -mass * np.asarray(omega, float) ** 2 + 0j
 
 
 def unsuspended_tire_stiffness(omega, vehicle_mass, tire_stiffness, tire_loss_factor):
-    """Model 3, eq (17), read with the complex tyre stiffness in the denominator [N/m].
+    r"""Compute model 3, eq (17), read with the complex tyre stiffness in the denominator.
 
     .. math::
-       K_{veh} = \\frac{k^* \\omega^2}{\\omega^2 - \\omega_{veh}^2 (1 + i\\eta_{tire})},
-       \\quad k^* = k_{tire}(1+i\\eta_{tire}),\\quad \\omega_{veh}^2 = k_{tire}/M_{veh}\\ (18)
+       K_{veh} = \frac{k^* \omega^2}{\omega^2 - \omega_{veh}^2 (1 + i\eta_{tire})},
+       \quad k^* = k_{tire}(1+i\eta_{tire}),\quad \omega_{veh}^2 = k_{tire}/M_{veh}\ (18)
 
     The printed (17) has no damping in the denominator and diverges at
     omega_veh; it violates the mass equilibrium -M omega^2 Y_S = k^*(Y_veh - Y_S)
     that also gives (29). See ``docs/ERRATA.md``.
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency :term:`omega` [rad/s].
+    vehicle_mass : float
+        Unsuspended vehicle mass M_veh [kg].
+    tire_stiffness : float
+        Tyre stiffness k_tire [N/m].
+    tire_loss_factor : float
+        Tyre loss factor eta_tire [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Vehicle dynamic stiffness :term:`K_veh`, complex [N/m].
     """
     omega = np.asarray(omega, float)
     k_star = tire_stiffness * (1.0 + 1j * tire_loss_factor)
@@ -68,12 +124,12 @@ def quarter_car_stiffness(
     omega, *, sprung_mass, unsprung_mass, tire_stiffness, tire_loss_factor,
     suspension_stiffness, suspension_damping,
 ):
-    """Model 4, eq (19): point dynamic stiffness of the quarter car at the tyre base [N/m].
+    r"""Compute model 4, eq (19): the quarter car's point dynamic stiffness at the tyre base.
 
     .. math::
-       K_{veh} = k^*\\left\\{1 - \\frac{k^*(k_s - M_S\\omega^2)}
-       {(k_s + k^* - M_U\\omega^2)(k_s - M_S\\omega^2) - k_s^2}\\right\\},
-       \\quad k_s = k_{susp} + i\\omega C_{susp},\\ k^* = k_{tire}(1 + i\\eta_{tire})
+       K_{veh} = k^*\left\{1 - \frac{k^*(k_s - M_S\omega^2)}
+       {(k_s + k^* - M_U\omega^2)(k_s - M_S\omega^2) - k_s^2}\right\},
+       \quad k_s = k_{susp} + i\omega C_{susp},\ k^* = k_{tire}(1 + i\eta_{tire})
 
     Limits: K_veh -> -(M_S + M_U) omega^2 as omega -> 0, and -> k^* as omega -> inf.
 
@@ -81,6 +137,28 @@ def quarter_car_stiffness(
     K_veh = k^* K_a / (k^* + K_a), with K_a = k_s - M_U omega^2 - k_s^2/(k_s - M_S omega^2)
     the stiffness of the vehicle above the tyre, which avoids the cancellation
     in "1 - ..." of the printed form at low frequency.
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency :term:`omega` [rad/s].
+    sprung_mass : float
+        Sprung mass M_S [kg].
+    unsprung_mass : float
+        Unsprung mass M_U [kg].
+    tire_stiffness : float
+        Tyre stiffness k_tire [N/m].
+    tire_loss_factor : float
+        Tyre loss factor eta_tire [-].
+    suspension_stiffness : float
+        Suspension stiffness k_susp [N/m].
+    suspension_damping : float
+        Suspension damping coefficient C_susp [N s/m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Vehicle dynamic stiffness :term:`K_veh`, complex [N/m].
     """
     omega = np.asarray(omega, float)
     k_star = tire_stiffness * (1.0 + 1j * tire_loss_factor)
@@ -94,14 +172,36 @@ def sprung_driving_point_stiffness(
     omega, *, sprung_mass, unsprung_mass, tire_stiffness, tire_loss_factor,
     suspension_stiffness, suspension_damping,
 ):
-    """Driving-point dynamic stiffness at the sprung mass, tyre base held fixed [N/m].
+    r"""Compute the driving-point dynamic stiffness at the sprung mass, tyre base held fixed.
 
     Force on M_S over displacement of M_S with the ground rigid (the boundary
     condition is not stated in the paper; a fixed base is the usual one):
 
-    .. math:: K_S = k_s - M_S\\omega^2 - \\frac{k_s^2}{k_s + k^* - M_U\\omega^2}
+    .. math:: K_S = k_s - M_S\omega^2 - \frac{k_s^2}{k_s + k^* - M_U\omega^2}
 
     Used for claim P21 (minima at bounce and hop).
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency :term:`omega` [rad/s].
+    sprung_mass : float
+        Sprung mass M_S [kg].
+    unsprung_mass : float
+        Unsprung mass M_U [kg].
+    tire_stiffness : float
+        Tyre stiffness k_tire [N/m].
+    tire_loss_factor : float
+        Tyre loss factor eta_tire [-].
+    suspension_stiffness : float
+        Suspension stiffness k_susp [N/m].
+    suspension_damping : float
+        Suspension damping coefficient C_susp [N s/m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Driving-point stiffness K_S, complex [N/m].
     """
     omega = np.asarray(omega, float)
     k_star = tire_stiffness * (1.0 + 1j * tire_loss_factor)
@@ -113,12 +213,24 @@ def sprung_driving_point_stiffness(
 class Vehicle:
     """A vehicle model with its parameters in SI.
 
-    model : one of :data:`MODELS`
-    mass : M_U (rigid_wheel) or M_veh (unsuspended_*) [kg]; for the quarter car,
-        the unsprung mass M_U [kg]
-    sprung_mass : M_S [kg] (quarter car only)
-    tire_stiffness : k_tire [N/m]; tire_loss_factor : eta_tire [-]
-    suspension_stiffness : k_susp [N/m]; suspension_damping : C_susp [N s/m]
+    Parameters
+    ----------
+    model : str
+        One of :data:`MODELS`: ``"rigid_wheel"`` (model 1), ``"unsuspended_rigid"``
+        (2), ``"unsuspended_tire"`` (3) or ``"quarter_car"`` (4).
+    mass : float
+        M_U (rigid_wheel) or M_veh (unsuspended_*); for the quarter car, the
+        unsprung mass M_U [kg].
+    sprung_mass : float, optional
+        Sprung mass M_S, quarter car only [kg].
+    tire_stiffness : float, optional
+        Tyre stiffness k_tire [N/m].
+    tire_loss_factor : float, optional
+        Tyre loss factor eta_tire [-].
+    suspension_stiffness : float, optional
+        Suspension stiffness k_susp [N/m].
+    suspension_damping : float, optional
+        Suspension damping coefficient C_susp [N s/m].
     """
 
     model: str
@@ -135,7 +247,18 @@ class Vehicle:
         return self.mass + self.sprung_mass
 
     def dynamic_stiffness(self, omega):
-        """K_veh(omega) at the tyre base [N/m] (eqs 15, 16, 17, 19)."""
+        """Compute K_veh(omega) at the tyre base, eqs (15), (16), (17), (19).
+
+        Parameters
+        ----------
+        omega : array_like
+            Angular frequency :term:`omega` [rad/s].
+
+        Returns
+        -------
+        numpy.ndarray
+            Vehicle dynamic stiffness :term:`K_veh`, complex [N/m].
+        """
         if self.model in ("rigid_wheel", "unsuspended_rigid"):
             return rigid_mass_stiffness(omega, self.mass)
         if self.model == "unsuspended_tire":
@@ -145,19 +268,33 @@ class Vehicle:
         return quarter_car_stiffness(omega, **self._qc())
 
     def body_responses(self, omega, Y_veh):
-        """Unsprung and sprung displacements from the tyre-base displacement (eqs 28-30) [m].
+        r"""Compute the unsprung and sprung displacements from the tyre-base displacement, eqs (28)-(30).
 
-        Returns ``(Y_U, Y_S)``. For models 1 and 2 both equal Y_veh (28). For
-        model 3, Y_U = Y_veh and Y_S from eq (29) read with 1 + i eta_tire. For the
-        quarter car, eq (30) derived from the equilibria behind (19):
+        For models 1 and 2 both equal Y_veh (28). For model 3, Y_U = Y_veh and Y_S
+        from eq (29) read with 1 + i eta_tire. For the quarter car, eq (30) derived
+        from the equilibria behind (19):
 
         .. math::
-           Y_U = Y_{veh}\\left(1 - \\frac{K_{veh}}{k^*}\\right),\\qquad
-           Y_S = Y_U\\left[1 + \\frac{\\omega^2}{\\omega_S^2 - \\omega^2 + i\\omega C_{susp}/M_S}\\right]
-           = Y_U \\frac{k_s}{k_s - M_S\\omega^2},\\quad \\omega_S^2 = k_{susp}/M_S
+           Y_U = Y_{veh}\left(1 - \frac{K_{veh}}{k^*}\right),\qquad
+           Y_S = Y_U\left[1 + \frac{\omega^2}{\omega_S^2 - \omega^2 + i\omega C_{susp}/M_S}\right]
+           = Y_U \frac{k_s}{k_s - M_S\omega^2},\quad \omega_S^2 = k_{susp}/M_S
 
         (readings U-a and S-a of ``EQUATIONS.md``; they satisfy the tyre-force and
         sprung-mass equilibria, see ``tests/test_vehicle.py``).
+
+        Parameters
+        ----------
+        omega : array_like
+            Angular frequency :term:`omega` [rad/s].
+        Y_veh : array_like
+            Tyre-base displacement Y_veh, complex amplitude [m].
+
+        Returns
+        -------
+        Y_U : numpy.ndarray
+            Unsprung-mass displacement, complex [m].
+        Y_S : numpy.ndarray
+            Sprung-mass displacement, complex [m].
         """
         omega = np.asarray(omega, float)
         Y_veh = np.asarray(Y_veh)
@@ -182,7 +319,23 @@ class Vehicle:
         )
 
     def sprung_driving_point_stiffness(self, omega):
-        """Fixed-base driving-point stiffness at the sprung mass (quarter car only) [N/m]."""
+        """Compute the fixed-base driving-point stiffness at the sprung mass (quarter car only).
+
+        Parameters
+        ----------
+        omega : array_like
+            Angular frequency :term:`omega` [rad/s].
+
+        Returns
+        -------
+        numpy.ndarray
+            Driving-point stiffness K_S, complex [N/m].
+
+        Raises
+        ------
+        ValueError
+            If the model is not ``"quarter_car"``.
+        """
         if self.model != "quarter_car":
             raise ValueError("the sprung-mass driving point stiffness needs model 'quarter_car'")
         return sprung_driving_point_stiffness(omega, **self._qc())
@@ -191,10 +344,19 @@ class Vehicle:
 def vehicle_from_config(params):
     """Build a :class:`Vehicle` from a validated config mapping (SI units).
 
-    ``params`` is the ``vehicle`` entry of a case after
-    :func:`vsoil.config.validate_case` (which names the key of any missing,
-    mistyped or non-physical value). The suspension is given either by
-    f_susp and zeta_susp (eqs 20-21) or by k_susp and C_susp directly.
+    The suspension is given either by f_susp and zeta_susp (eqs 20-21) or by
+    k_susp and C_susp directly.
+
+    Parameters
+    ----------
+    params : mapping
+        The ``vehicle`` entry of a case after :func:`vsoil.study.config.validate_case`
+        (which names the key of any missing, mistyped or non-physical value).
+
+    Returns
+    -------
+    Vehicle
+        The vehicle model.
     """
     model = params["model"]
     if model == "rigid_wheel":
