@@ -100,7 +100,22 @@ def _sinkage_scalars(solution, convention):
 
 
 def soil_dataset(soil, case):
-    """The soil characterization (eqs 1-9) as a dataset of scalars."""
+    """Pack the soil characterisation (eqs 1-9) into a dataset of scalars.
+
+    Parameters
+    ----------
+    soil : vsoil.soil.SoilProperties
+        Derived soil properties.
+    case : mapping
+        Validated case (:func:`vsoil.study.config.validate_case`), recorded in the
+        attributes.
+
+    Returns
+    -------
+    xarray.Dataset
+        One scalar variable per property, with ``units``, ``long_name`` and the
+        equation.
+    """
     data = {
         name: xr.Variable((), float(np.asarray(getattr(soil, name))), _attrs(SOIL_VARIABLES, name))
         for name in SOIL_VARIABLES
@@ -111,7 +126,22 @@ def soil_dataset(soil, case):
 
 
 def linear_dataset(solution, case, soil):
-    """Pack a :class:`vsoil.linear.LinearSolution` into an ``xarray.Dataset``."""
+    """Pack a :class:`vsoil.linear.LinearSolution` into an ``xarray.Dataset``.
+
+    Parameters
+    ----------
+    solution : vsoil.linear.LinearSolution
+        Result of :func:`vsoil.linear.solve`.
+    case : mapping
+        Validated case, recorded in the attributes.
+    soil : vsoil.soil.SoilProperties
+        Derived soil properties, stored as scalars.
+
+    Returns
+    -------
+    xarray.Dataset
+        Spectra over ``frequency`` with their CF metadata.
+    """
     s = solution
     f = xr.Variable(("frequency",), s.frequency, {"units": "Hz", "long_name": "frequency"})
     arrays = {
@@ -158,7 +188,20 @@ def _join_complex(ds):
 
 
 def write_netcdf(ds, path):
-    """Write ``ds`` atomically (temporary file, then rename) with complex as _real/_imag."""
+    """Write a dataset atomically (temporary file, then rename), complex values as _real/_imag.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Dataset to write.
+    path : str or path-like
+        Output file; missing parent folders are created.
+
+    Returns
+    -------
+    pathlib.Path
+        The path written.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp")
@@ -170,7 +213,18 @@ def write_netcdf(ds, path):
 
 
 def read_netcdf(path):
-    """Read a vsoil netCDF file into memory, reassembling complex variables."""
+    """Read a vsoil netCDF file into memory, reassembling complex variables.
+
+    Parameters
+    ----------
+    path : str or path-like
+        File written by :func:`write_netcdf`.
+
+    Returns
+    -------
+    xarray.Dataset
+        The loaded dataset, with complex variables restored.
+    """
     with xr.open_dataset(path, engine="netcdf4") as ds:
         return _join_complex(ds.load())
 
@@ -203,6 +257,20 @@ def nonlinear_dataset(solution, case, soil):
     Same variable names as :func:`linear_dataset` for the shared quantities, plus
     the non-linear ones of :data:`NONLINEAR_VARIABLES` and scalar iteration
     statistics. ``converged`` is stored as int8 (netCDF has no boolean type).
+
+    Parameters
+    ----------
+    solution : vsoil.nonlinear.NonlinearSolution
+        Result of :func:`vsoil.nonlinear.solve`.
+    case : mapping
+        Validated case, recorded in the attributes.
+    soil : vsoil.soil.SoilProperties
+        Derived soil properties, stored as scalars.
+
+    Returns
+    -------
+    xarray.Dataset
+        Spectra over ``frequency`` and iteration statistics.
     """
     s = solution
     f = xr.Variable(("frequency",), s.frequency, {"units": "Hz", "long_name": "frequency"})
@@ -247,11 +315,23 @@ def nonlinear_dataset(solution, case, soil):
 
 
 def rheology_dataset(result, case):
-    """Pack :class:`vsoil.soiltests.SoilTestResults` (App. A-C fits) into a dataset.
+    """Pack :class:`vsoil.study.soiltests.SoilTestResults` (App. A-C fits) into a dataset.
 
     Parts a case did not ask for are absent. The Proctor history is the paper's
     parameter set simulated by the ODE solver (Fig. A3); ``euler_strain`` holds the
     strain at the end of the Fig. A3 window for each scheme and time step.
+
+    Parameters
+    ----------
+    result : vsoil.study.soiltests.SoilTestResults
+        Results of :func:`vsoil.study.soiltests.run_soil_tests`.
+    case : mapping
+        Validated case, recorded in the attributes.
+
+    Returns
+    -------
+    xarray.Dataset
+        Proctor history, oedometer and seismic fits.
     """
     r = result
     data, coords = {}, {}
@@ -309,7 +389,20 @@ def rheology_dataset(result, case):
 
 
 def wayside_dataset(result, case):
-    """Pack a :class:`vsoil.wayside.WaysideResult` (maps, spectra, attenuation, DIN check)."""
+    """Pack a :class:`vsoil.study.wayside.WaysideResult` (maps, spectra, attenuation, DIN check).
+
+    Parameters
+    ----------
+    result : vsoil.study.wayside.WaysideResult
+        Result of :func:`vsoil.study.wayside.wayside_case`.
+    case : mapping
+        Validated case, recorded in the attributes.
+
+    Returns
+    -------
+    xarray.Dataset
+        Maps on the receiver grid, band spectra and attenuation curves.
+    """
     m = result.map
     names = list(result.receivers)
     coords = {
@@ -372,15 +465,32 @@ PASSAGE_PATH_VARIABLES = ("rut_depth",)
 
 
 def passage_dataset(result, case, *, seed=None, field=None, ride=None):
-    """Pack a :class:`vsoil.passage.PassageResult` into an ``xarray.Dataset``.
+    """Pack a time-domain passage result into an ``xarray.Dataset``.
 
     Coordinates ``time`` [s] and ``path_x`` [m] (path grid of the rut); every variable of
     :data:`PASSAGE_VARIABLES` on ``time`` except ``rut_depth`` on ``path_x``; scalar rut
     statistics ``rut_mean``, ``rut_rms``, ``rut_max`` [m]; the model options
-    (route, rule, rheology, seed, solver statistics) as attributes. ``field`` =
-    ``(frame_time, grid_x, grid_y, velocity)`` adds the wayside ``ground_velocity``
-    over (frame_time, grid_y, grid_x) [m/s] (:func:`vsoil.farfield.wayside_field`);
-    ``ride`` (:class:`vsoil.assessment.RideAssessment`) adds the ISO 2631-1 scalars.
+    (route, rule, rheology, seed, solver statistics) as attributes.
+
+    Parameters
+    ----------
+    result : vsoil.passage.PassageResult
+        Result of the time-domain passage.
+    case : mapping
+        Validated case, recorded in the attributes.
+    seed : int, optional
+        Seed of the roughness realisation, recorded in the attributes.
+    field : tuple, optional
+        ``(frame_time, grid_x, grid_y, velocity)`` adds the wayside
+        ``ground_velocity`` over (frame_time, grid_y, grid_x) [m/s]
+        (:func:`vsoil.farfield.wayside_field`).
+    ride : vsoil.assessment.RideAssessment, optional
+        Adds the ISO 2631-1 scalars.
+
+    Returns
+    -------
+    xarray.Dataset
+        Time histories, rut profile and the optional wayside field and ride values.
     """
     import json
 
@@ -440,8 +550,20 @@ SWEEP_SUMMARY = {
 def sweep_dataset(points, distances):
     """Gather sweep-point summaries into one dataset over (site, vehicle, load, speed).
 
-    ``points`` is a list of ``(coords, summary)`` from :func:`vsoil.study.sweep.expand_sweep`
-    and :func:`vsoil.study.sweep.summarize_point`; missing combinations stay NaN.
+    Missing combinations stay NaN.
+
+    Parameters
+    ----------
+    points : list of tuple
+        ``(coords, summary)`` pairs from :func:`vsoil.study.sweep.expand_sweep`
+        and :func:`vsoil.study.sweep.summarize_point`.
+    distances : sequence of float
+        Receiver distances from the path of the PPV summary [m].
+
+    Returns
+    -------
+    xarray.Dataset
+        Summary variables over (site, vehicle, load, speed[, distance]).
     """
     dims = ("site", "vehicle", "load", "speed")
     axes = {d: sorted({c[d] for c, _ in points}, key=lambda v: (isinstance(v, str), v)) for d in dims}

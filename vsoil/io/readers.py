@@ -38,6 +38,7 @@ def read_geophone_csv(path):
     Parameters
     ----------
     path : str or path-like
+        CSV file.
 
     Returns
     -------
@@ -105,6 +106,7 @@ def read_profile_csv(path):
     Parameters
     ----------
     path : str or path-like
+        CSV file.
 
     Returns
     -------
@@ -170,7 +172,26 @@ OEDOMETER_HEADERS = {"force": ("phi_N_per_s", "t_s", "x_m"), "displacement": ("p
 
 
 def read_oedometer_csv(path, kind="force"):
-    """Read oedometer curves (format in the module docstring) as :func:`rheology.fit_oedometer` input."""
+    """Read oedometer curves (format in the module docstring) as :func:`vsoil.rheology.fit_oedometer` input.
+
+    Parameters
+    ----------
+    path : str or path-like
+        CSV file.
+    kind : {"force", "displacement"}, optional
+        Force-controlled (``phi_N_per_s,t_s,x_m``) or displacement-controlled
+        (``psi_m_per_s,F_N,x_m``) test.
+
+    Returns
+    -------
+    list of dict
+        One curve per loading rate, ``{"phi", "t", "x"}`` or ``{"psi", "F", "x"}``.
+
+    Raises
+    ------
+    ValueError
+        Naming the file and the line on malformed input.
+    """
     if kind not in OEDOMETER_HEADERS:
         raise ValueError(f"{path}: kind must be 'force' or 'displacement', got {kind!r}")
     with open(path, newline="") as fh:

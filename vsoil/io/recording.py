@@ -81,7 +81,20 @@ _NAMESPACE = uuid.UUID("6f1c2b7e-3c1f-4b8e-9a51-9d2f0e4c7a10")
 # small helpers
 # --------------------------------------------------------------------------------------
 def default_recording_id(case, seed) -> str:
-    """Deterministic recording id (a UUID5 string) from the case (JSON) and the seed."""
+    """Derive a deterministic recording id (a UUID5 string) from the case (JSON) and the seed.
+
+    Parameters
+    ----------
+    case : object
+        The case, as a JSON-serialisable mapping or its JSON text.
+    seed : int or None
+        Seed of the roughness realisation.
+
+    Returns
+    -------
+    str
+        UUID5 string.
+    """
     if not isinstance(case, str):
         case = json.dumps(case, sort_keys=True)
     return str(uuid.uuid5(_NAMESPACE, f"vsoil-passage|{case}|{seed}"))
@@ -100,11 +113,25 @@ _DIVERGING = np.array(
 
 
 def colormap(values, vmin, vmax) -> np.ndarray:
-    """Map ``values`` linearly onto a blue-white-red diverging colormap.
+    """Map values linearly onto a blue-white-red diverging colormap.
 
     ``vmin`` maps to blue, the mid value to white, ``vmax`` to red; values outside are
-    clipped; NaN maps to grey. Returns packed ``0xRRGGBBAA`` ``uint32`` colours (the
-    Rerun ``Rgba32`` layout), same shape as ``values``. numpy only.
+    clipped; NaN maps to grey. numpy only.
+
+    Parameters
+    ----------
+    values : array_like
+        Values to colour [any unit].
+    vmin : float
+        Value drawn blue [unit of ``values``].
+    vmax : float
+        Value drawn red [unit of ``values``].
+
+    Returns
+    -------
+    numpy.ndarray
+        Packed ``0xRRGGBBAA`` ``uint32`` colours (the Rerun ``Rgba32`` layout), same
+        shape as ``values``.
     """
     v = np.asarray(values, dtype=np.float64)
     span = float(vmax) - float(vmin)
@@ -119,7 +146,20 @@ def colormap(values, vmin, vmax) -> np.ndarray:
 
 
 def grid_triangles(nx: int, ny: int) -> np.ndarray:
-    """Triangle indices (2 per cell) of an ``ny x nx`` grid with vertex ``iy*nx + ix``."""
+    """Return the triangle indices (2 per cell) of an ``ny x nx`` grid with vertex ``iy*nx + ix``.
+
+    Parameters
+    ----------
+    nx : int
+        Number of vertices along x.
+    ny : int
+        Number of vertices along y.
+
+    Returns
+    -------
+    numpy.ndarray
+        Vertex indices, shape ``(2 (nx-1) (ny-1), 3)``.
+    """
     ix, iy = np.meshgrid(np.arange(nx - 1), np.arange(ny - 1))
     a = (iy * nx + ix).ravel()
     b, c, d = a + 1, a + nx, a + nx + 1
@@ -169,7 +209,18 @@ def _check(ds):
 
 
 def default_field_scale(ds) -> float:
-    """Automatic field height scale [m per m/s]: peak |v| drawn as 5 % of the grid extent."""
+    """Return the automatic field height scale: peak |v| drawn as 5 % of the grid extent.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Passage dataset with ``ground_velocity`` on ``grid_x``, ``grid_y``.
+
+    Returns
+    -------
+    float
+        Height per particle velocity [m per m/s].
+    """
     v = np.asarray(ds["ground_velocity"].values, dtype=np.float64)
     vmax = float(np.nanmax(np.abs(v))) if v.size else 0.0
     gx, gy = (np.asarray(ds[c].values, dtype=np.float64) for c in ("grid_x", "grid_y"))
@@ -178,14 +229,42 @@ def default_field_scale(ds) -> float:
 
 
 def frame_indices(n_frames: int, frame_stride: int) -> np.ndarray:
-    """Indices of the field frames logged for a stride (every ``frame_stride``-th, from 0)."""
+    """Return the indices of the field frames logged for a stride (every ``frame_stride``-th, from 0).
+
+    Parameters
+    ----------
+    n_frames : int
+        Number of field frames.
+    frame_stride : int
+        Stride, >= 1.
+
+    Returns
+    -------
+    numpy.ndarray
+        Frame indices.
+    """
     if frame_stride < 1:
         raise ValueError("frame_stride must be >= 1")
     return np.arange(0, n_frames, frame_stride)
 
 
 def rut_strip(path_x, rut_z, x_now) -> np.ndarray:
-    """Rut line (N, 3) behind a wheel at ``x_now``: the points with ``path_x <= x_now``."""
+    """Return the rut line behind a wheel at ``x_now``: the points with ``path_x <= x_now``.
+
+    Parameters
+    ----------
+    path_x : numpy.ndarray
+        Path grid of the rut [m].
+    rut_z : numpy.ndarray
+        Scene height of the rut on ``path_x`` [m].
+    x_now : float
+        Wheel position [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Points of shape (N, 3) [m].
+    """
     keep = path_x <= x_now
     return np.stack([path_x[keep], np.zeros(keep.sum()), rut_z[keep]], axis=1)
 
@@ -194,7 +273,13 @@ def rut_strip(path_x, rut_z, x_now) -> np.ndarray:
 # writer
 # --------------------------------------------------------------------------------------
 def make_blueprint():
-    """The default layout: the 3-D scene; force, acceleration and sinkage plots; the notes."""
+    """Build the default layout: the 3-D scene; force, acceleration and sinkage plots; the notes.
+
+    Returns
+    -------
+    rerun.blueprint.Blueprint
+        The viewer layout.
+    """
     import rerun.blueprint as rrb
 
     return rrb.Blueprint(
@@ -311,20 +396,27 @@ def write_recording(
         always draws upward as +z.
     path : path-like
         Output file. Written to a temporary name and renamed into place.
-    application_id, recording_id
-        Rerun store identity; ``recording_id`` defaults to a UUID5 of the ``case``
-        and ``seed`` attributes, so re-running gives the same id.
-    exaggeration : float
+    application_id : str, optional
+        Rerun application id of the store.
+    recording_id : str, optional
+        Rerun recording id; defaults to a UUID5 of the ``case`` and ``seed``
+        attributes, so re-running gives the same id.
+    exaggeration : float, optional
         Vertical display factor for the vehicle motion, the contact point and the rut.
     field_scale : float, optional
         Field height per particle velocity [m per m/s]; default: peak |v| drawn at 5 % of
         the largest grid extent.
-    field_offset : float
+    field_offset : float, optional
         Height [m] of the field's rest level in the scene (default 0: the ground).
-    frame_stride : int
+    frame_stride : int, optional
         Log every ``frame_stride``-th field frame (and rut update), starting at frame 0.
     recording_name : str, optional
         Name shown in the viewer; default ``"vsoil passage (seed S)"``.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
     """
     import rerun as rr
 
@@ -484,8 +576,35 @@ def write_recording(
 # --------------------------------------------------------------------------------------
 def synthetic_passage(n_time=400, n_frames=30, nx=20, ny=10, *, speed=5.56, seed=7,
                       duration=None, path_points=None):
-    """A small passage dataset with the :mod:`vsoil.passage` contract (names, dims,
-    units), made of smooth closed-form signals. Not physics: for tests and benchmarks."""
+    """Make a small passage dataset with the :mod:`vsoil.passage` contract from smooth closed-form signals.
+
+    Names, dimensions and units follow the contract. Not physics: for tests and
+    benchmarks.
+
+    Parameters
+    ----------
+    n_time : int, optional
+        Samples of the ``time`` axis.
+    n_frames : int, optional
+        Frames of the wayside field.
+    nx : int, optional
+        Field grid points along the path.
+    ny : int, optional
+        Field grid points across the path.
+    speed : float, optional
+        Vehicle speed [m/s].
+    seed : int, optional
+        Seed of the random phases.
+    duration : float, optional
+        Length of the record (default 4 s) [s].
+    path_points : int, optional
+        Points of the rut path grid (default ``n_time``).
+
+    Returns
+    -------
+    xarray.Dataset
+        The passage dataset.
+    """
     import xarray as xr
 
     rng = np.random.default_rng(seed)
@@ -561,12 +680,26 @@ def _time_values(col):
 
 
 def read_component(path, entity, component):
-    """All rows of one component of one entity, sorted by the ``time`` timeline.
+    """Read all rows of one component of one entity, sorted by the ``time`` timeline.
 
-    Returns ``(times, rows)``: ``times`` a dict timeline -> numpy array (seconds for
-    ``time``; NaN for a row without that timeline), ``rows`` a list of numpy arrays (one per
-    row, the row's flattened instances). Static rows sort first. A helper for tests and
-    scripts.
+    Static rows sort first. A helper for tests and scripts.
+
+    Parameters
+    ----------
+    path : str or path-like
+        ``.rrd`` file.
+    entity : str
+        Entity path, e.g. ``"/vehicle/force"``.
+    component : str
+        Component name.
+
+    Returns
+    -------
+    times : dict
+        Timeline -> numpy array (seconds for ``time``; NaN for a row without that
+        timeline).
+    rows : list of numpy.ndarray
+        One per row, the row's flattened instances.
     """
     from rerun.chunk import RrdReader
 
@@ -603,17 +736,27 @@ def _flatten(arr):
 
 
 def summarize(path) -> dict:
-    """Summarize a ``.rrd``: store ids, timelines, and per entity its components, rows,
-    time points per timeline, time span, and the value range of ``Scalars`` series.
+    """Summarise a ``.rrd``: store ids, timelines, and per entity its components, rows, time points and value range.
 
-    Returns a plain dict (JSON-serializable)::
+    Per entity: its components, rows, time points per timeline, time span, and
+    the value range of ``Scalars`` series.
 
-        {"path", "application_id", "recording_id", "n_blueprints", "n_chunks",
-         "timelines": {name: {"kind": "seconds"|"sequence", "min", "max"}},
-         "entities": {entity_path: {"components": [...], "static": bool,
-                                    "rows": int, "timelines": {name: {"n", "min", "max"}},
-                                    "values": {"min", "max", "n"}  # Scalars only
-                                    }}}
+    Parameters
+    ----------
+    path : str or path-like
+        ``.rrd`` file.
+
+    Returns
+    -------
+    dict
+        A plain, JSON-serialisable dict::
+
+            {"path", "application_id", "recording_id", "n_blueprints", "n_chunks",
+             "timelines": {name: {"kind": "seconds"|"sequence", "min", "max"}},
+             "entities": {entity_path: {"components": [...], "static": bool,
+                                        "rows": int, "timelines": {name: {"n", "min", "max"}},
+                                        "values": {"min", "max", "n"}  # Scalars only
+                                        }}}
     """
     from rerun.chunk import RrdReader
 
@@ -683,7 +826,18 @@ def summarize(path) -> dict:
 
 
 def format_summary(summary: dict) -> str:
-    """A readable fixed-width table of :func:`summarize`'s dict."""
+    """Format :func:`summarize`'s dict as a readable fixed-width table.
+
+    Parameters
+    ----------
+    summary : dict
+        Result of :func:`summarize`.
+
+    Returns
+    -------
+    str
+        The table.
+    """
     out = [
         f"recording  {summary['path']}  ({summary['size_bytes'] / 1e6:.2f} MB, "
         f"{summary['n_chunks']} chunks)",
@@ -724,8 +878,16 @@ class RendererUnavailable(RuntimeError):
 
 
 def rerun_executable() -> str | None:
-    """The Rerun CLI binary: the one bundled with rerun-sdk (``rerun_cli``), else ``rerun``
-    on PATH (which may be a wrapper that starts the bundled binary as a child)."""
+    """Find the Rerun CLI binary.
+
+    The one bundled with rerun-sdk (``rerun_cli``), else ``rerun`` on PATH (which
+    may be a wrapper that starts the bundled binary as a child).
+
+    Returns
+    -------
+    str or None
+        Path of the binary, None if there is none.
+    """
     import shutil
 
     try:
@@ -800,9 +962,38 @@ def render_screenshot(
     notifications fade. ``view`` optionally names one view (e.g. ``"Passage"``, prefix
     match on the view name) to capture instead of the whole viewer.
 
-    The whole call is bounded by ``timeout`` seconds. Raises :class:`RendererUnavailable`
-    if the viewer is missing, exits (e.g. "No graphics adapter was found": no Vulkan
-    driver), or does not deliver within the timeout. Returns timings (seconds).
+    The whole call is bounded by ``timeout`` seconds.
+
+    Parameters
+    ----------
+    recording_path : str or path-like
+        ``.rrd`` file.
+    out_png : str or path-like
+        PNG to write.
+    time : float, optional
+        Time cursor [s]; None means the end of the recording.
+    timeout : float, optional
+        Bound on the whole call [s].
+    viewer : str, optional
+        Viewer executable.
+    window_size : tuple of int, optional
+        Width and height of the viewer window [pixels].
+    settle : float, optional
+        Wait after opening [s].
+    view : str, optional
+        Name (prefix) of the one view to capture.
+
+    Returns
+    -------
+    dict
+        ``path``, ``time`` [s] and ``bytes`` of the screenshot, and timings such
+        as ``viewer_start_s``, ``open_s``, ``total_s`` [s].
+
+    Raises
+    ------
+    RendererUnavailable
+        If the viewer is missing, exits (e.g. "No graphics adapter was found": no
+        Vulkan driver), or does not deliver within the timeout.
     """
     import shutil
     import subprocess
@@ -922,8 +1113,23 @@ def render_screenshot(
 
 
 def png_is_blank(png_path, *, min_std=2.0) -> bool:
-    """True if a PNG is (nearly) one flat colour: every channel's standard deviation
-    below ``min_std`` (8-bit levels). Uses Pillow (a matplotlib dependency)."""
+    """Tell whether a PNG is (nearly) one flat colour.
+
+    True when every channel's standard deviation is below ``min_std`` (8-bit
+    levels). Uses Pillow (a matplotlib dependency).
+
+    Parameters
+    ----------
+    png_path : str or path-like
+        Image file.
+    min_std : float, optional
+        Threshold on the channel standard deviation [8-bit levels].
+
+    Returns
+    -------
+    bool
+        True for a blank image.
+    """
     from PIL import Image
 
     with Image.open(png_path) as im:
