@@ -133,16 +133,31 @@ class IntegralTable:
 
     Parameters
     ----------
-    kappa_range : (float, float)
-        kappa_min < kappa_max, both > 1 [-].
-    x_range : (float, float)
-        0 < x_min < x_max: range of k_P r = omega r / c_P [-].
-    rtol : float
+    kappa_range : tuple of float
+        Range ``(kappa_min, kappa_max)`` of c_P/c_S, both > 1 [-].
+    x_range : tuple of float
+        Range ``(x_min, x_max)``, 0 < x_min < x_max, of k_P r = omega r / c_P [-].
+    rtol : float, optional
         Target relative error of the interpolated I (and so of alpha) [-].
-    step : float
+    step : float, optional
         Node spacing of the x grid in the mapped coordinate s (see Notes) [-].
-    max_nodes : int
+    max_nodes : int, optional
         Largest number of kappa intervals (a power of 2) before giving up.
+
+    Attributes
+    ----------
+    kappa_nodes : numpy.ndarray
+        Chebyshev-Lobatto nodes in kappa [-].
+    x_nodes : numpy.ndarray
+        Nodes in k_P r [-].
+    error_estimate : float
+        Max(error at the kappa check points, x-spline error at the midpoints of
+        the x grid for the two extreme kappas) [-], <= rtol; measured, not a
+        rigorous bound (``tests/test_batch.py`` checks random soils against it).
+    kappa_level_errors : list of (int, float)
+        Measured error of each refinement level.
+    n_evaluations : int
+        Calls of the fast receptance made to build the table.
 
     Notes
     -----
@@ -163,18 +178,6 @@ class IntegralTable:
 
     Every tabulated value comes from :func:`vsoil.halfspace.receptance`
     (``method="fast"``) with c_P = kappa, c_S = 1, rho = 1, r = 1.
-
-    Attributes
-    ----------
-    kappa_nodes, x_nodes : ndarray
-    error_estimate : float
-        max(error at the kappa check points, x-spline error at the midpoints of
-        the x grid for the two extreme kappas) [-], <= rtol; measured, not a
-        rigorous bound (``tests/test_batch.py`` checks random soils against it).
-    kappa_level_errors : list of (int, float)
-        Measured error of each refinement level.
-    n_evaluations : int
-        Calls of the fast receptance made to build the table.
     """
 
     def __init__(self, kappa_range, x_range, *, rtol=1e-6, step=0.07, max_nodes=512):
@@ -292,7 +295,25 @@ class IntegralTable:
 
     # -- evaluation --------------------------------------------------------------
     def integral(self, kappa, x):
-        """Interpolated I(kappa, x) [-] for one kappa and an array of x = k_P r."""
+        """Interpolate I(kappa, x) for one kappa and an array of x = k_P r.
+
+        Parameters
+        ----------
+        kappa : float
+            Speed ratio c_P/c_S inside the table range [-].
+        x : array_like
+            Dimensionless frequency k_P r inside the table range [-].
+
+        Returns
+        -------
+        numpy.ndarray
+            I(kappa, x), complex [-].
+
+        Raises
+        ------
+        ValueError
+            If kappa or x lies outside the table.
+        """
         kappa = float(kappa)
         x = np.asarray(x, float)
         k_lo, k_hi = self.kappa_range
@@ -308,7 +329,26 @@ class IntegralTable:
         return interpolate.PPoly(coef, self._s_nodes, extrapolate=True)(self._s(x))
 
     def receptance(self, frequency, *, c_p, c_s, rho, radius):
-        """Interpolated receptance alpha [m/N] (eqs 10-13) at ``frequency`` [Hz] > 0."""
+        """Interpolate the receptance alpha (eqs 10-13).
+
+        Parameters
+        ----------
+        frequency : array_like
+            Frequency > 0 [Hz].
+        c_p : float
+            P-wave speed :term:`c_P` [m/s].
+        c_s : float
+            S-wave speed :term:`c_S` [m/s].
+        rho : float
+            Density :term:`rho` [kg/m^3].
+        radius : float
+            Contact radius :term:`r` [m].
+
+        Returns
+        -------
+        numpy.ndarray
+            Receptance :term:`alpha`, complex [m/N].
+        """
         pref = halfspace.receptance_prefactor(c_p=c_p, c_s=c_s, rho=rho, radius=radius)
         x = 2.0 * np.pi * float(radius) / float(c_p) * np.asarray(frequency, float)
         return -pref * self.integral(float(c_p) / float(c_s), x)
@@ -334,10 +374,24 @@ def _cached_table(kappa_range, x_range, rtol):
 
 
 def integral_table(kappa_range, x_range, *, rtol=1e-6):
-    """A cached :class:`IntegralTable` covering ``kappa_range`` x ``x_range``.
+    """Return a cached :class:`IntegralTable` covering ``kappa_range`` x ``x_range``.
 
     The ranges are widened to a lattice (kappa to multiples of 1/8, k_P r to
     powers of 2^(1/4)) so that similar batches reuse one table.
+
+    Parameters
+    ----------
+    kappa_range : tuple of float
+        Range of c_P/c_S [-].
+    x_range : tuple of float
+        Range of k_P r [-].
+    rtol : float, optional
+        Target relative error [-].
+
+    Returns
+    -------
+    IntegralTable
+        The (possibly shared) table.
     """
     return _cached_table(_snap_kappa(*kappa_range), _snap_x(*x_range), float(rtol))
 
@@ -351,14 +405,20 @@ def integral_table(kappa_range, x_range, *, rtol=1e-6):
 class FrequencyGroup:
     """Cases of a batch that share one frequency grid.
 
-    Attributes
+    Parameters
     ----------
-    frequency : (n_freq,) ndarray [Hz]
-    delta_f : (n_freq,) ndarray [Hz], band widths of eq (23)
-    cases : (n,) int ndarray, positions of the group's cases in the batch
-    spectra : dict name -> (n, n_freq) ndarray, units in :data:`SPECTRA`
-    receptance : "exact" or "table", how alpha was obtained
-    n_soils : number of distinct (c_P, c_S, rho, r) in the group
+    frequency : numpy.ndarray
+        Frequency grid, shape (n_freq,) [Hz].
+    delta_f : numpy.ndarray
+        Band widths of eq (23), shape (n_freq,) [Hz].
+    cases : numpy.ndarray of int
+        Positions of the group's cases in the batch, shape (n,).
+    spectra : dict
+        Name -> (n, n_freq) array, units in :data:`SPECTRA`.
+    receptance : str
+        ``"exact"`` or ``"table"``, how alpha was obtained.
+    n_soils : int
+        Number of distinct (c_P, c_S, rho, r) in the group.
     """
 
     frequency: np.ndarray
@@ -373,17 +433,27 @@ class FrequencyGroup:
 class BatchSolution:
     """Structure of arrays returned by :func:`solve_many`.
 
-    Attributes
+    Parameters
     ----------
-    labels : tuple of str, one per case (input order)
-    z_rms_df, z_rms_domega : (n_case,) ndarray [m]
-        RMS compaction per passage over the sinkage band, per Hz and per rad/s
-        convention (eq 33; as :class:`vsoil.linear.LinearSolution`).
-    compaction_ratio : (n_case,) ndarray [-], eps_c/eps_e (eq 31b)
-    groups : tuple of :class:`FrequencyGroup`
-    group_of, row_of : (n_case,) int ndarray, group of each case and its row there
-    table_error : float or None
+    labels : tuple
+        Labels (str), one per case, in input order.
+    z_rms_df : numpy.ndarray
+        RMS compaction per passage over the sinkage band, per-Hz convention
+        (eq 33; as :class:`vsoil.linear.LinearSolution`), shape (n_case,) [m].
+    z_rms_domega : numpy.ndarray
+        The same in the literal per-rad/s convention, shape (n_case,) [m].
+    compaction_ratio : numpy.ndarray
+        Ratio eps_c/eps_e (eq 31b), shape (n_case,) [-].
+    groups : tuple
+        :class:`FrequencyGroup` of each frequency grid.
+    group_of : numpy.ndarray of int
+        Group of each case, shape (n_case,).
+    row_of : numpy.ndarray of int
+        Row of each case in its group, shape (n_case,).
+    table_error : float or None, optional
         Error estimate of the interpolation table if one was used [-].
+    _index : dict, optional
+        Label -> position lookup, built by :func:`solve_many`.
     """
 
     labels: tuple
@@ -408,11 +478,40 @@ class BatchSolution:
         return int(case)
 
     def frequency(self, case):
-        """Frequency grid [Hz] of one case (position or label)."""
+        """Return the frequency grid of one case.
+
+        Parameters
+        ----------
+        case : int or str
+            Position or label of the case.
+
+        Returns
+        -------
+        numpy.ndarray
+            Frequencies [Hz].
+        """
         return self.groups[self.group_of[self._position(case)]].frequency
 
     def spectrum(self, name, case):
-        """One spectrum (see :data:`SPECTRA` for units) of one case, shape (n_freq,)."""
+        """Return one spectrum of one case.
+
+        Parameters
+        ----------
+        name : str
+            Spectrum name from :data:`SPECTRA`.
+        case : int or str
+            Position or label of the case.
+
+        Returns
+        -------
+        numpy.ndarray
+            The spectrum, shape (n_freq,), units in :data:`SPECTRA`.
+
+        Raises
+        ------
+        KeyError
+            If the spectrum was not requested or the label is unknown.
+        """
         i = self._position(case)
         group = self.groups[self.group_of[i]]
         if name not in group.spectra:
@@ -420,7 +519,23 @@ class BatchSolution:
         return group.spectra[name][self.row_of[i]]
 
     def stacked(self, name):
-        """(n_case, n_freq) array of one spectrum when all cases share one grid."""
+        """Return one spectrum of all cases when they share one grid.
+
+        Parameters
+        ----------
+        name : str
+            Spectrum name from :data:`SPECTRA`.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (n_case, n_freq), units in :data:`SPECTRA`.
+
+        Raises
+        ------
+        ValueError
+            If the cases use several frequency grids.
+        """
         if len(self.groups) != 1:
             raise ValueError(f"the cases use {len(self.groups)} frequency grids; use .groups")
         return self.groups[0].spectra[name]
@@ -656,39 +771,40 @@ def _solve_chunk(f, delta_f, prep, alpha, names):
 def solve_many(cases, *, labels=None, spectra=DEFAULT_SPECTRA, receptance="auto",
                table_rtol=1e-6, receptance_method="fast", chunk_size=None,
                chunk_bytes=_CHUNK_BYTES, validate=True):
-    """Linear solve, eqs (10)-(33), of many cases at once, vectorised over cases and frequency.
+    """Solve the linear model, eqs (10)-(33), for many cases at once, vectorised over cases and frequency.
 
     Parameters
     ----------
-    cases : sequence of case mappings, or mapping label -> case
-        Entries with the structure of ``cases:`` in the config (see
-        config/README.md). Each is checked with :func:`vsoil.config.validate_case`
-        unless ``validate=False``.
+    cases : sequence of mapping, or mapping
+        Case mappings, or a mapping label -> case: entries with the structure of
+        ``cases:`` in the config (see config/README.md). Each is checked with
+        :func:`vsoil.study.config.validate_case` unless ``validate=False``.
     labels : sequence of str, optional
         Labels of a sequence of cases (default ``case0, case1, ...``).
-    spectra : sequence of str
+    spectra : sequence of str, optional
         Names from :data:`SPECTRA` to return per case (default
         :data:`DEFAULT_SPECTRA`). Each costs 8 (real) or 16 (complex) bytes per
         case and frequency.
-    receptance : {"auto", "exact", "table"}
+    receptance : {"auto", "exact", "table"}, optional
         How the half-space receptance alpha (eqs 10-13) is obtained; see the
         module docstring. "exact" agrees with :func:`vsoil.linear.solve_validated`
         to rounding (~1e-15); "table" to ``table_rtol``.
-    table_rtol : float
+    table_rtol : float, optional
         Relative error target of the interpolation table [-] (default 1e-6).
-    receptance_method : {"fast", "contour"}
+    receptance_method : {"fast", "contour"}, optional
         Method of :func:`vsoil.halfspace.receptance` on the exact path.
     chunk_size : int, optional
-        Cases solved together; default from ``chunk_bytes`` (working memory of
-        one chunk, default 64 MiB).
-    validate : bool
-        Run :func:`vsoil.config.validate_case` on every case (default). Pass
+        Cases solved together; default from ``chunk_bytes``.
+    chunk_bytes : int, optional
+        Working memory of one chunk in bytes (default 64 MiB).
+    validate : bool, optional
+        Run :func:`vsoil.study.config.validate_case` on every case (default). Pass
         ``False`` only for cases that already went through it.
 
     Returns
     -------
     BatchSolution
-        z_rms_df, z_rms_domega [m] and compaction_ratio per case (input order),
+        The values z_rms_df, z_rms_domega [m] and compaction_ratio per case (input order),
         and per grid group the requested spectra as (n_case_in_group, n_freq)
         arrays.
 

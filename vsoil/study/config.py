@@ -162,10 +162,25 @@ def load_yaml(path):
     """Load one YAML config file safely and return plain, unshared data.
 
     Safe loading (no object construction), YAML 1.2 numbers and booleans (see
-    :class:`_Loader`), one document per file, no duplicated keys, at most
+    ``_Loader``), one document per file, no duplicated keys, at most
     :data:`MAX_YAML_NODES` nodes after alias expansion and :data:`MAX_YAML_DEPTH`
     levels, no NaN or infinity. Aliases are copied, so changing one place never changes
-    another. Errors are :class:`ConfigError` naming the file (and line or key).
+    another.
+
+    Parameters
+    ----------
+    path : str or path-like
+        YAML file.
+
+    Returns
+    -------
+    object
+        The parsed document (usually a dict).
+
+    Raises
+    ------
+    ConfigError
+        Naming the file (and line or key).
     """
     path = Path(path)
     if path.is_dir():
@@ -206,11 +221,21 @@ def load_yaml(path):
 
 
 def merge_configs(paths):
-    """Load several config files and deep-merge them in order (later files win), as Snakemake
-    merges several ``--configfile``; mappings merge key by key, everything else is replaced.
+    """Load several config files and deep-merge them in order (later files win).
 
-    Every file is loaded with :func:`load_yaml`, so no two cases share an object and an
-    override of one never changes another.
+    As Snakemake merges several ``--configfile``: mappings merge key by key,
+    everything else is replaced. Every file is loaded with :func:`load_yaml`, so no
+    two cases share an object and an override of one never changes another.
+
+    Parameters
+    ----------
+    paths : sequence of str or path-like
+        Config files, in order.
+
+    Returns
+    -------
+    dict
+        The merged config.
     """
     merged = {}
     for path in paths:
@@ -231,8 +256,28 @@ def _merge(base, extra):
 
 
 def check_name(where, name):
-    """Refuse a name that is to become a path component unless it matches :data:`NAME_PATTERN`
-    in full (letters, digits, ``_ . -``, starting with a letter or digit, at most 100)."""
+    """Refuse a name that is to become a path component unless it matches :data:`NAME_PATTERN` in full.
+
+    Letters, digits, ``_ . -``, starting with a letter or digit, at most 100
+    characters.
+
+    Parameters
+    ----------
+    where : str
+        Key path of the name, used in the message.
+    name : str
+        The name.
+
+    Returns
+    -------
+    str
+        ``name``, unchanged.
+
+    Raises
+    ------
+    ConfigError
+        If the name does not match.
+    """
     if not isinstance(name, str) or not NAME_PATTERN.fullmatch(name):
         raise ConfigError(f"{where}: {name!r} is not a valid name (letters, digits, '_', '.', '-', "
                           "starting with a letter or digit, at most 100 characters; no path separators, "
@@ -317,7 +362,24 @@ def _validated(instance, schema, prefix, base):
 def validate_case(case, *, where="case", source=None):
     """Validate one case (an entry under ``cases:``) and return it with defaults filled.
 
-    Raises :class:`ConfigError` naming ``source``, the key and the reason.
+    Parameters
+    ----------
+    case : mapping
+        The case as read from the config.
+    where : str, optional
+        Key path of the case, used in messages.
+    source : str or path-like, optional
+        Config file, used in messages.
+
+    Returns
+    -------
+    dict
+        The case with defaults filled in, values in SI units.
+
+    Raises
+    ------
+    ConfigError
+        Naming ``source``, the key and the reason.
     """
     schema = load_schema()
     prefix = f"{source}: " if source else ""
@@ -481,6 +543,27 @@ def validate_study(study, *, source=None, base=None, check_sweep=True):
     With ``check_sweep`` the sweep points are expanded and validated too; a caller that
     expands them itself (the workflow, :func:`prepare_study`) passes False, so that each
     point is validated once.
+
+    Parameters
+    ----------
+    study : mapping
+        The study as read from the config file.
+    source : str or path-like, optional
+        Config file, used in messages.
+    base : str or path-like, optional
+        Directory against which data files are resolved and checked.
+    check_sweep : bool, optional
+        Also expand and validate the sweep points.
+
+    Returns
+    -------
+    dict
+        The validated study.
+
+    Raises
+    ------
+    ConfigError
+        Naming the file, the key path and the reason.
     """
     prefix = f"{source}: " if source else ""
     if not isinstance(study, dict):
@@ -533,7 +616,7 @@ def _check_names(study, prefix):
 
 
 def prepare_study(paths, *, base=None):
-    """What the workflow needs before any job: the validated study and its sweep points.
+    """Prepare what the workflow needs before any job: the validated study and its sweep points.
 
     Parameters
     ----------
@@ -644,11 +727,33 @@ def _check_data_files(case, where, prefix, base):
 
 
 def load_study(path):
-    """Load and validate a study config file, sweep and budget included; errors name the file."""
+    """Load and validate a study config file, sweep and budget included; errors name the file.
+
+    Parameters
+    ----------
+    path : str or path-like
+        Config file.
+
+    Returns
+    -------
+    dict
+        The validated study (:func:`validate_study`, with ``base`` the file's folder).
+    """
     return prepare_study([path])[1]
 
 
 def case_frequencies(case):
-    """The log-spaced solve grid of a validated case [Hz]."""
+    """Return the log-spaced solve grid of a validated case.
+
+    Parameters
+    ----------
+    case : mapping
+        Validated case.
+
+    Returns
+    -------
+    numpy.ndarray
+        Frequencies [Hz].
+    """
     f = case["frequency"]
     return np.geomspace(f["min"], f["max"], int(f["points"]))

@@ -25,9 +25,25 @@ from ..io.readers import read_geophone_csv, read_profile_csv
 
 
 def resolve_case(case, base):
-    """A copy of ``case`` with ``soil.seismic_survey`` and ``roughness.profile`` resolved.
+    """Return a copy of a case with ``soil.seismic_survey`` and ``roughness.profile`` resolved.
 
-    Raises ``ValueError`` naming the file on malformed data (the caller adds the key).
+    Parameters
+    ----------
+    case : mapping
+        The case as read from the config.
+    base : str or path-like
+        Directory against which the data files are resolved.
+
+    Returns
+    -------
+    dict
+        The case with numbers in place of the measurement blocks, and their
+        provenance in ``derived.soil`` / ``derived.roughness``.
+
+    Raises
+    ------
+    ValueError
+        Naming the file on malformed data (the caller adds the key).
     """
     case = copy.deepcopy(case)
     base = Path(base)

@@ -24,7 +24,34 @@ from ..soil import compaction_strain_proctor
 
 @dataclass(frozen=True)
 class SoilTestResults:
-    """Rheology from one case's soil tests (any part may be ``None``)."""
+    """Rheology from one case's soil tests (any part may be ``None``).
+
+    Parameters
+    ----------
+    target_strain : float
+        Compaction strain per Proctor blow eps_c,proc of eq (1), the target of the
+        Proctor fit [-].
+    proctor_a : float or None
+        Fitted :term:`a` (App. A) [1/Pa].
+    proctor_B : float or None
+        :term:`B` used in the Proctor fit [s^-1 (Pa/s)^-m].
+    proctor_m : float or None
+        :term:`m` used in the Proctor fit [-].
+    proctor_paper : vsoil.rheology.ProctorHistory or None
+        Simulated blow with the case's ``rheology`` (Fig. A3).
+    euler_dt : numpy.ndarray or None
+        Time steps of the Fig. A2 Euler runs [s].
+    euler_strain : numpy.ndarray or None
+        Strain at the end of the Fig. A3 window per scheme and time step [-].
+    oedometer_curves : list or None
+        Curves read from the oedometer CSV.
+    oedometer_fit : vsoil.rheology.OedometerFit or None
+        Fit of (a, B, m) (App. B).
+    seismic : vsoil.seismic.SeismicMResult or None
+        Exponent m from the seismic shot (App. C).
+    seismic_offsets : tuple or None
+        Receiver offsets used [m].
+    """
 
     target_strain: float
     proctor_a: float | None
@@ -50,6 +77,20 @@ def run_soil_tests(case, soil, *, base=Path(".")):
     - ``oedometer: {file, kind}`` fits (a, B, m) to the curves (eq B-3 or B-8);
     - ``seismic: {file, f_min, f_max}`` gives m from the shot records (eqs C-1, C-2, C-6)
       with c_R of the case's soil.
+
+    Parameters
+    ----------
+    case : mapping
+        Validated case.
+    soil : vsoil.soil.SoilProperties
+        Its soil properties.
+    base : pathlib.Path, optional
+        Directory against which the data files are resolved.
+
+    Returns
+    -------
+    SoilTestResults
+        The fits that were asked for.
     """
     tests = case.get("rheology_tests", {})
     D = float(soil.D)

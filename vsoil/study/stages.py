@@ -19,7 +19,18 @@ from .config import ConfigError, case_frequencies, validate_case
 
 
 def characterize_case(case):
-    """Soil properties of a validated case (eqs 1-9)."""
+    """Derive the soil properties of a validated case (eqs 1-9).
+
+    Parameters
+    ----------
+    case : mapping
+        Validated case.
+
+    Returns
+    -------
+    vsoil.soil.SoilProperties
+        Derived soil properties.
+    """
     s = case["soil"]
     return characterize(
         water_content=s["water_content"], dry_unit_weight=s["dry_unit_weight"],
@@ -30,7 +41,22 @@ def characterize_case(case):
 
 
 def linear_solution(case, soil=None, receptance_method="fast"):
-    """:func:`vsoil.linear.solve` for a case already passed through :func:`validate_case`."""
+    """Run :func:`vsoil.linear.solve` for a case already passed through :func:`vsoil.study.config.validate_case`.
+
+    Parameters
+    ----------
+    case : mapping
+        Validated case.
+    soil : vsoil.soil.SoilProperties, optional
+        Soil properties; derived from the case when omitted.
+    receptance_method : str, optional
+        Passed to :func:`vsoil.halfspace.receptance`.
+
+    Returns
+    -------
+    vsoil.linear.LinearSolution
+        The linear spectra.
+    """
     soil = characterize_case(case) if soil is None else soil
     return linear.solve(
         case_frequencies(case), soil=soil, vehicle=vehicle_from_config(case["vehicle"]),
@@ -47,6 +73,20 @@ def linear_stage(case, *, soil=None, receptance_method="fast"):
     holds the complex band amplitudes ``K_soil, K_veh, K_sys, F, Y_soil, Y_veh,
     Y_unsprung, Y_sprung, Y_c, z``, the PSDs and the scalar ``z_rms`` [m] in the
     case's ``sinkage_convention`` (both conventions are stored too).
+
+    Parameters
+    ----------
+    case : mapping
+        One entry under ``cases:``.
+    soil : vsoil.soil.SoilProperties, optional
+        Soil properties; derived from the case when omitted.
+    receptance_method : str, optional
+        Passed to :func:`vsoil.halfspace.receptance`.
+
+    Returns
+    -------
+    xarray.Dataset
+        The linear dataset (:func:`vsoil.io.datasets.linear_dataset`).
     """
     case = validate_case(case)
     solution = linear_solution(case, soil=soil, receptance_method=receptance_method)
@@ -61,10 +101,26 @@ def _rheology_of(case, where="case"):
 
 
 def nonlinear_solution(case, soil=None, receptance_method="fast", **options):
-    """:func:`vsoil.nonlinear.solve` for a case already passed through :func:`validate_case`.
+    """Run :func:`vsoil.nonlinear.solve` for a case already passed through :func:`vsoil.study.config.validate_case`.
 
     ``options`` override the case's ``linearization`` and ``nonlinear`` settings and
     pass ``initial``, ``on_failure``, ``statistical_amplitude``.
+
+    Parameters
+    ----------
+    case : mapping
+        Validated case with a ``rheology`` block.
+    soil : vsoil.soil.SoilProperties, optional
+        Soil properties; derived from the case when omitted.
+    receptance_method : str, optional
+        Passed to :func:`vsoil.halfspace.receptance`.
+    **options
+        Keyword arguments of :func:`vsoil.nonlinear.solve`.
+
+    Returns
+    -------
+    vsoil.nonlinear.NonlinearSolution
+        The non-linear spectra and iteration record.
     """
     rheology = _rheology_of(case)
     soil = characterize_case(case) if soil is None else soil
@@ -82,7 +138,7 @@ def nonlinear_solution(case, soil=None, receptance_method="fast", **options):
 
 
 def nonlinear_stage(case, *, soil=None, receptance_method="fast", **options):
-    """Solve one config case with the non-linear model; an ``xarray.Dataset`` over frequency [Hz].
+    """Solve one config case with the non-linear model and return an ``xarray.Dataset`` over frequency.
 
     ``case`` is one entry under ``cases:`` with a ``rheology`` block; it is validated
     first (:class:`vsoil.study.config.ConfigError`, a ``ValueError`` naming the key, on bad or
@@ -90,7 +146,23 @@ def nonlinear_stage(case, *, soil=None, receptance_method="fast", **options):
     K_veh, K_sys, F, Y_soil, Y_veh, Y_unsprung, Y_sprung, Y_c, z, S_* PSDs, z_rms ...)
     plus ``C_eq``, ``Y_hs``, ``F_amplitude``, ``eta_equivalent``, ``eta_compaction``,
     ``iterations``, ``converged`` (int8 0/1), ``contraction`` and scalar iteration
-    statistics. ``options`` as in :func:`nonlinear_solution`.
+    statistics.
+
+    Parameters
+    ----------
+    case : mapping
+        One entry under ``cases:`` with a ``rheology`` block.
+    soil : vsoil.soil.SoilProperties, optional
+        Soil properties; derived from the case when omitted.
+    receptance_method : str, optional
+        Passed to :func:`vsoil.halfspace.receptance`.
+    **options
+        As in :func:`nonlinear_solution`.
+
+    Returns
+    -------
+    xarray.Dataset
+        The non-linear dataset (:func:`vsoil.io.datasets.nonlinear_dataset`).
     """
     case = validate_case(case)
     _rheology_of(case)
@@ -128,7 +200,7 @@ def _point_values(case, soil, f0, rel_width, F_stat, pars, tolerance, max_iterat
 
 def bin_width_study(case, points=(250, 500, 1000, 2000, 4000, 8000), *, tolerance=None,
                     max_iterations=None, phi=None):
-    r"""Grid (band-width) dependence of the non-linear solve, per_bin vs statistical.
+    r"""Study the grid (band-width) dependence of the non-linear solve, per_bin vs statistical.
 
     For each number of log-spaced points over the case's frequency range, both
     linearizations are solved. The per_bin band amplitude is
@@ -142,9 +214,14 @@ def bin_width_study(case, points=(250, 500, 1000, 2000, 4000, 8000), *, toleranc
     ----------
     case : dict
         A config case with ``rheology`` (validated here).
-    points : sequence of int
+    points : sequence of int, optional
         Grid sizes.
-    tolerance, max_iterations, phi : optional overrides of the case's ``nonlinear``.
+    tolerance : float, optional
+        Override of the case's ``nonlinear.tolerance`` [-].
+    max_iterations : int, optional
+        Override of the case's ``nonlinear.max_iterations``.
+    phi : {"exact", "approx"}, optional
+        Override of the case's ``nonlinear.phi``.
 
     Returns
     -------
@@ -204,12 +281,22 @@ def bin_width_study(case, points=(250, 500, 1000, 2000, 4000, 8000), *, toleranc
 
 
 def bin_width_rows(study):
-    """The grid study of :func:`bin_width_study` as table rows (one per grid and linearization).
+    """Flatten the grid study of :func:`bin_width_study` into table rows (one per grid and linearization).
 
     Columns: ``linearization``, ``points``, ``rel_width`` (Delta f/f) [-], ``z_rms`` [m],
     ``soil_ratio_bounce``/``_hop`` (|Y_soil/Y|), ``sprung_ratio_bounce``/``_hop`` (|Y_S/Y|),
     ``eta_equivalent_bounce``/``_hop``, ``eta_compaction_bounce``/``_hop`` [-] and
     ``iterations_max``; the linear model is the last row (points = 0).
+
+    Parameters
+    ----------
+    study : dict
+        Result of :func:`bin_width_study`.
+
+    Returns
+    -------
+    list of dict
+        The table rows.
     """
     rows = []
     quantities = ("soil_ratio", "sprung_ratio", "eta_equivalent", "eta_compaction")

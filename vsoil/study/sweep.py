@@ -23,12 +23,29 @@ from .stages import characterize_case, linear_solution
 
 
 def point_name(site, vehicle, load, speed):
-    """Stable, filesystem-safe name of a sweep point."""
+    """Return the stable, filesystem-safe name of a sweep point.
+
+    Parameters
+    ----------
+    site : str
+        Base case name.
+    vehicle : str
+        Vehicle block name.
+    load : str
+        Load variant name.
+    speed : float
+        Vehicle speed [m/s].
+
+    Returns
+    -------
+    str
+        The name, e.g. ``clay__truck__empty__v5p56``.
+    """
     return f"{site}__{vehicle}__{load}__v{speed:g}".replace(".", "p")
 
 
 def expand_sweep(study):
-    """All sweep points of a validated study: ``{name: (coords, case)}``.
+    """Expand a validated study's sweep into its points: ``{name: (coords, case)}``.
 
     ``coords`` is ``{"site", "vehicle", "load", "speed"}``; ``case`` the base case with
     the vehicle block, the load overrides and the speed applied. Each (site, vehicle,
@@ -37,6 +54,16 @@ def expand_sweep(study):
     passage and soil tests are dropped. Two points whose names would coincide (e.g.
     speeds 5.0 and 5.0000001, or vehicles ``t1.5`` and ``t1p5``) are refused, since
     their results would overwrite each other.
+
+    Parameters
+    ----------
+    study : mapping
+        Validated study with a ``sweep`` block.
+
+    Returns
+    -------
+    dict
+        Point name -> ``(coords, case)``.
     """
     sweep = study.get("sweep")
     if not sweep:
@@ -78,10 +105,23 @@ def _label(coords):
 
 
 def summarize_point(case, distances):
-    """Scalar summary of one validated case (linear model) and wayside PPV at ``distances`` [m].
+    """Summarise one validated case (linear model) by scalars, with the wayside PPV at given distances.
 
     PPV: the quasi-static passage maximum of the Davenport peak estimate
     (:func:`vsoil.farfield.wayside_map`) for receivers abreast of the path centre.
+
+    Parameters
+    ----------
+    case : mapping
+        Validated case.
+    distances : sequence of float
+        Receiver distances from the path [m].
+
+    Returns
+    -------
+    dict
+        ``z_rms`` [m] (case convention), ``z_rms_domega`` [m], ``F_rms`` [N],
+        ``a_w`` [m/s^2] and ``ppv`` per distance [m/s].
     """
     soil = characterize_case(case)
     s = linear_solution(case, soil=soil)

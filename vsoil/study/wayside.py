@@ -21,12 +21,40 @@ from .. import assessment, farfield
 
 @dataclass(frozen=True)
 class WaysideResult:
-    """Maps over (x, y) [m], named-receiver 1/3-octave spectra and the attenuation curves.
+    """Maps over (x, y), named-receiver 1/3-octave spectra and the attenuation curves.
 
-    ``exact``, ``rayleigh_only``, ``eq47`` are |u_z| per unit force [m/N] over
-    (``distance``, ``attenuation_frequency``): Lamb's solution, its Rayleigh-pole part,
-    and eq (47) driven by the disk receptance (Y_soil = alpha F). ``din_ratio`` is the
-    worst PPV over x divided by the DIN 4150-3 guide value, per y.
+    Parameters
+    ----------
+    map : vsoil.farfield.WaysideMap
+        Maps on the receiver grid.
+    receivers : dict
+        Named receivers ``name -> (x, y)`` [m].
+    bands : dict
+        1/3-octave spectra at the receivers (:func:`vsoil.farfield.band_spectra`).
+    distance : numpy.ndarray
+        Distances of the attenuation curves [m].
+    attenuation_frequency : numpy.ndarray
+        Frequencies of the attenuation curves [Hz].
+    exact : numpy.ndarray
+        |u_z| per unit force of Lamb's solution over (distance,
+        attenuation_frequency) [m/N].
+    rayleigh_only : numpy.ndarray
+        Its Rayleigh-pole part [m/N].
+    eq47 : numpy.ndarray
+        Eq (47) driven by the disk receptance (Y_soil = alpha F) [m/N].
+    dominance_wavelengths : float
+        Distance beyond which the Rayleigh wave alone is within 10 % [Rayleigh
+        wavelengths].
+    dominant_frequency : numpy.ndarray
+        Dominant frequency of the velocity per y [Hz].
+    din_guideline : numpy.ndarray
+        DIN 4150-3 guide value per y [mm/s].
+    din_ratio : numpy.ndarray
+        Worst PPV over x divided by the DIN 4150-3 guide value, per y [-].
+    loss_factor : float
+        Low-strain loss factor used [-].
+    building_class : int
+        DIN 4150-3 building class.
     """
 
     map: farfield.WaysideMap
@@ -50,10 +78,26 @@ def _axis(spec):
 
 
 def wayside_case(case, frequency, force_psd, soil):
-    """Wayside vibration of a validated case from its contact-force PSD [N^2/Hz] on ``frequency`` [Hz].
+    """Compute the wayside vibration of a validated case from its contact-force PSD.
 
     The case's ``wayside`` block gives the receiver grid (``x``, ``y`` [m]), named
     receivers, the low-strain loss factor and the DIN 4150-3 building class.
+
+    Parameters
+    ----------
+    case : mapping
+        Validated case.
+    frequency : numpy.ndarray
+        Frequency grid [Hz].
+    force_psd : numpy.ndarray
+        One-sided contact-force PSD :term:`S_FF` on ``frequency`` [N^2/Hz].
+    soil : vsoil.soil.SoilProperties
+        Soil properties of the case.
+
+    Returns
+    -------
+    WaysideResult
+        Maps, spectra, attenuation curves and the DIN screening.
     """
     w = case["wayside"]
     c_p, c_s, rho = float(soil.c_p), float(soil.c_s), float(soil.rho)
