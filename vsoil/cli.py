@@ -41,6 +41,13 @@ def _positive(text):
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """Build the argument parser of the ``vsoil`` command (subcommand ``review``).
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The parser.
+    """
     from vsoil import __version__
 
     p = argparse.ArgumentParser(prog="vsoil", description="vsoil command line tools")
@@ -75,6 +82,18 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def cmd_review(args) -> int:
+    """Run ``vsoil review``: print a recording's summary and optionally render a screenshot.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments of the ``review`` subcommand.
+
+    Returns
+    -------
+    int
+        Exit code (0, 1 unreadable recording, 2 usage, 3 no renderer).
+    """
     from vsoil.io import recording
 
     try:
@@ -107,6 +126,18 @@ def cmd_review(args) -> int:
 
 
 def main(argv=None) -> int:
+    """Run the ``vsoil`` command line.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        Arguments (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        Exit code of the subcommand.
+    """
     args = build_parser().parse_args(argv)
     return args.func(args)
 

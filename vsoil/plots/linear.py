@@ -27,9 +27,23 @@ def _freq_axis(ax):
 
 
 def displacements(ds, *, title="", ylim=(1e-10, 1.0)):
-    """Figs 4 / 7: compaction per passage z, per cycle Y_c, soil Y_soil, sprung mass Y_S, roughness Y.
+    """Plot Figs 4 / 7: compaction per passage z, per cycle Y_c, soil Y_soil, sprung mass Y_S, roughness Y.
 
     Band amplitudes |X| [m] for the grid's band widths Delta f (eq 23).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Linear dataset (:func:`vsoil.io.datasets.linear_dataset`).
+    title : str, optional
+        Figure title.
+    ylim : tuple of float, optional
+        Limits of the displacement axis [m].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
     """
     fig, ax = plt.subplots(figsize=(7.0, 5.0), layout="constrained")
     f = ds["frequency"].values
@@ -54,9 +68,21 @@ def displacements(ds, *, title="", ylim=(1e-10, 1.0)):
 
 
 def stiffness(datasets, *, title="", ylim=(1e3, 1e9)):
-    """Figs 5 / 6 / 8: |K_veh|, |K_sys|, |K_soil| [N/m] for one or more labelled cases.
+    """Plot Figs 5 / 6 / 8: |K_veh|, |K_sys|, |K_soil| for one or more labelled cases.
 
-    ``datasets`` is a list of ``(label, dataset)``.
+    Parameters
+    ----------
+    datasets : list of tuple
+        ``(label, dataset)`` pairs of linear datasets.
+    title : str, optional
+        Figure title.
+    ylim : tuple of float, optional
+        Limits of the stiffness axis [N/m].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
     """
     fig, ax = plt.subplots(figsize=(7.0, 5.0), layout="constrained")
     styles = ["-", "--", "-.", ":"]
@@ -77,7 +103,20 @@ def stiffness(datasets, *, title="", ylim=(1e3, 1e9)):
 
 
 def save(fig, path):
-    """Save a figure byte-stably (no software/date metadata) and close it."""
+    """Save a figure byte-stably (no software/date metadata) and close it.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+    path : str or path-like
+        Output file; its suffix sets the format.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     meta = {"Software": None} if path.suffix == ".png" else {"CreationDate": None, "Producer": None}

@@ -25,12 +25,15 @@ def fig12(linear_ds, nonlinear_ds, *, vehicle="Y_sprung", title=""):
     Parameters
     ----------
     linear_ds : xarray.Dataset
-        From :func:`vsoil.linear.solve_case` (REF-CLAY).
+        From :func:`vsoil.study.stages.linear_stage` (REF-CLAY).
     nonlinear_ds : xarray.Dataset
-        From :func:`vsoil.nonlinear.solve_case` (NL-CLAY), normally on the same grid.
-    vehicle : {"Y_sprung", "Y_unsprung", "Y_veh"}
+        From :func:`vsoil.study.stages.nonlinear_stage` (NL-CLAY), normally on the
+        same grid.
+    vehicle : {"Y_sprung", "Y_unsprung", "Y_veh"}, optional
         Which "vehicle vibration" to draw (the paper's caption and legend disagree;
         default the sprung mass, as in Fig. 4).
+    title : str, optional
+        Figure title.
 
     Returns
     -------
@@ -86,7 +89,9 @@ def fig_bin_width(study_results, *, title=""):
     Parameters
     ----------
     study_results : dict
-        From :func:`vsoil.nonlinear.bin_width_study`.
+        From :func:`vsoil.study.stages.bin_width_study`.
+    title : str, optional
+        Figure title.
 
     Returns
     -------

@@ -8,7 +8,20 @@ from ..assessment import wk_filter
 
 
 def passage_overview(ds, *, title=""):
-    """Rut depth along the path, sinkage and contact force in time, raw and Wk-weighted sprung acceleration."""
+    """Plot rut depth along the path, sinkage and contact force in time, raw and Wk-weighted sprung acceleration.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Passage dataset.
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+    """
     fig = Figure(figsize=(9.0, 6.5), layout="constrained")
     axs = fig.subplots(2, 2)
     t = ds["time"].values
@@ -46,7 +59,20 @@ def passage_overview(ds, *, title=""):
 
 
 def no_renderer(message, size=(6.0, 3.5)):
-    """A placeholder figure saying why no recording screenshot could be rendered."""
+    """Make a placeholder figure saying why no recording screenshot could be rendered.
+
+    Parameters
+    ----------
+    message : str
+        The reason.
+    size : tuple of float, optional
+        Figure size [in].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+    """
     fig = Figure(figsize=size, layout="constrained")
     ax = fig.add_subplot(1, 1, 1)
     ax.axis("off")

@@ -29,10 +29,17 @@ def fig_a3(history, *, annotate=True, t_max=0.014, strain_max=0.04):
     ----------
     history : vsoil.rheology.ProctorHistory
         Output of :func:`vsoil.rheology.proctor_history`.
-    annotate : bool
+    annotate : bool, optional
         Write the simulated and the paper's final compaction strain.
-    t_max, strain_max : float
-        Axis limits (paper: 0-0.014 s, 0-0.04).
+    t_max : float, optional
+        Time-axis limit (paper: 0.014 s) [s].
+    strain_max : float, optional
+        Strain-axis limit (paper: 0.04) [-].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
     """
     fig, ax = _figure()
     t = np.asarray(history.t)
@@ -72,8 +79,15 @@ def fig_proctor_convergence(dts, strains, reference, *, labels=None, paper_value
         ODE (LSODA/Radau) result at the same end time [-].
     labels : sequence of str, optional
         Names when ``strains`` is a list of arrays.
-    paper_value, target : float
-        Horizontal reference lines (Fig. A3 annotation, eq (1)).
+    paper_value : float, optional
+        Horizontal reference line, the Fig. A3 annotation [-].
+    target : float, optional
+        Horizontal reference line, eps_c,proc of eq (1) [-].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
     """
     fig = Figure(figsize=(9.0, 4.0), layout="constrained")
     ax, ax2 = fig.subplots(1, 2)
@@ -107,8 +121,14 @@ def fig_oedometer_fit(curves, fit, *, kind=None):
     curves : sequence of mapping
         As :func:`vsoil.rheology.fit_oedometer`.
     fit : vsoil.rheology.OedometerFit
+        The fit to draw.
     kind : str, optional
-        Defaults to ``fit.kind``.
+        ``"force"`` or ``"displacement"``; defaults to ``fit.kind``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
     """
     from vsoil import rheology
 
@@ -148,11 +168,19 @@ def fig_seismic_fit(f, eta, mfit, *, true_m=None):
 
     Parameters
     ----------
-    f, eta : array_like
-        Frequencies [Hz] and loss factors [-].
+    f : array_like
+        Frequencies [Hz].
+    eta : array_like
+        Loss factors [-].
     mfit : vsoil.seismic.MFit
+        The fit to draw.
     true_m : float, optional
-        Known exponent of synthetic data, shown in the legend.
+        Known exponent of synthetic data, shown in the legend [-].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
     """
     fig, ax = _figure()
     f = np.asarray(f, float)
@@ -168,16 +196,39 @@ def fig_seismic_fit(f, eta, mfit, *, true_m=None):
 
 
 def save_figure(fig, path, **kwargs):
-    """Write ``fig`` to ``path`` (the only file I/O of this module)."""
+    """Write a figure to a file (the only file I/O of this module).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+    path : str or path-like
+        Output file.
+    **kwargs
+        Passed to :meth:`matplotlib.figure.Figure.savefig`.
+
+    Returns
+    -------
+    str or path-like
+        ``path`` as given.
+    """
     fig.savefig(path, **kwargs)
     return path
 
 
 def figures_from_dataset(ds):
-    """The rheology figures that a rheology dataset (vsoil.datasets.rheology_dataset) supports.
+    """Build the rheology figures that a rheology dataset (:func:`vsoil.io.datasets.rheology_dataset`) supports.
 
-    Returns a dict ``{"fig_a3", "proctor_convergence", "oedometer_fit", "seismic_fit"}``
-    -> Figure, with only the parts the dataset holds.
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Rheology dataset.
+
+    Returns
+    -------
+    dict
+        ``{"fig_a3", "proctor_convergence", "oedometer_fit", "seismic_fit"}`` ->
+        Figure, with only the parts the dataset holds.
     """
     from types import SimpleNamespace
 

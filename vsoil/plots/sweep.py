@@ -6,7 +6,20 @@ from matplotlib.figure import Figure
 
 
 def sweep_summary(ds, *, title=""):
-    """z_rms, a_w and the PPV at the nearest receiver against speed; one line per site, vehicle, load."""
+    """Plot z_rms, a_w and the PPV at the nearest receiver against speed; one line per site, vehicle, load.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Sweep dataset (:func:`vsoil.io.datasets.sweep_dataset`).
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+    """
     fig = Figure(figsize=(11.0, 3.8), layout="constrained")
     axs = fig.subplots(1, 3)
     v = ds["speed"].values

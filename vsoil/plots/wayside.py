@@ -7,7 +7,20 @@ from matplotlib.figure import Figure
 
 
 def ppv_map(ds, *, title=""):
-    """Peak particle velocity [mm/s] over the receiver grid, with the DIN 4150-3 ratio per row."""
+    """Plot the peak particle velocity [mm/s] over the receiver grid, with the DIN 4150-3 ratio per row.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Wayside dataset (:func:`vsoil.io.datasets.wayside_dataset`).
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+    """
     fig = Figure(figsize=(9.0, 4.2), layout="constrained")
     ax, ax2 = fig.subplots(1, 2, width_ratios=[2.2, 1])
     ppv = ds["ppv"].values.T * 1e3
@@ -29,7 +42,20 @@ def ppv_map(ds, *, title=""):
 
 
 def attenuation(ds, *, title=""):
-    """|u_z| per unit force vs distance: Lamb's exact field, the Rayleigh pole and eq (47)."""
+    """Plot |u_z| per unit force against distance: Lamb's exact field, the Rayleigh pole and eq (47).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Wayside dataset (:func:`vsoil.io.datasets.wayside_dataset`).
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+    """
     fig = Figure(figsize=(6.5, 4.5), layout="constrained")
     ax = fig.add_subplot(1, 1, 1)
     r = ds["distance"].values
