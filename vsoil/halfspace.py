@@ -771,7 +771,7 @@ def power_partition(k_p_r, *, c_p, c_s):
     ----------
     k_p_r : float or array_like
         Dimensionless frequency k_P r = omega r / c_P >= 0 [-]; 0 gives the
-        point-source limit of Miller & Pursey (1955) [2]_.
+        point-source limit of Miller & Pursey (1955) [2].
     c_p : float
         P-wave speed :term:`c_P` [m/s].
     c_s : float

@@ -125,7 +125,7 @@ def default_nperseg(n):
 
 # --------------------------------------------------------------------------- PSD
 def profile_psd(distance, elevation, *, nperseg=None, detrend="linear"):
-    r"""Compute the one-sided spatial PSD of a profile by Welch's method [1]_.
+    r"""Compute the one-sided spatial PSD of a profile by Welch's method [1].
 
     Hann window, 50 % overlap, each segment detrended (``detrend``), density scaling
     with the sampling rate :math:`1/\Delta x` [samples/m], so that
@@ -167,7 +167,7 @@ def profile_psd(distance, elevation, *, nperseg=None, detrend="linear"):
 def welch_dof(n_samples, nperseg=None):
     r"""Compute the equivalent degrees of freedom of :func:`profile_psd`.
 
-    Percival & Walden [2]_ eq (292b) for Hann segments with 50 % overlap:
+    Percival & Walden [2] eq (292b) for Hann segments with 50 % overlap:
 
     .. math:: \nu = \frac{2N_B}{1 + 2\sum_{m=1}^{N_B-1}(1-m/N_B)
               \left|\sum_t h_t h_{t+mS}\right|^2},\qquad \sum_t h_t^2 = 1
