@@ -41,7 +41,7 @@ _GIB = 2.0**30
 class Estimate:
     """The estimated demand of one job.
 
-    Attributes
+    Parameters
     ----------
     job : str
         The job (stage and case).
@@ -76,6 +76,7 @@ def case_estimates(name, case):
     Returns
     -------
     list of Estimate
+        One estimate per job of the case.
     """
     where = f"cases.{name}"
     n_f = int(case["frequency"]["points"])
