@@ -62,9 +62,8 @@ numpydoc_validation_checks = set()  # enforced by tests/test_docstrings.py inste
 myst_heading_anchors = 3
 suppress_warnings = ["myst.xref_missing", "myst.header", "ref.citation"]
 
-#: Modules left out of the API pages: ``vsoil.timedomain`` is being split into smaller
-#: modules (rational, compaction, passage, study.passage), which appear automatically.
-EXCLUDED = {"vsoil.timedomain", "vsoil.__main__"}
+#: Modules left out of the API pages: ``python -m vsoil`` runs the command line.
+EXCLUDED = {"vsoil.__main__"}
 
 #: Layer -> predicate on the dotted module name.
 LAYERS = {

@@ -2,8 +2,8 @@
 
 Runs ``sphinx-build -W --keep-going -b html docs <tmp>`` in a subprocess. Sphinx,
 numpydoc and myst-parser come with the ``docs`` extra (``pip install -e '.[docs]'``), not
-with ``test``: the build takes about 25 s of CPU (about a minute on a loaded 2-core
-machine), so the test skips where they are not installed.
+with ``test``: the build takes 25-30 s of CPU (one to one and a half minutes on a loaded
+2-core machine), so the test skips where they are not installed.
 """
 
 from __future__ import annotations
