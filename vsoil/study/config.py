@@ -137,6 +137,7 @@ def unshared_copy(data):
     Returns
     -------
     dict, list or scalar
+        The copy.
     """
     if isinstance(data, dict):
         return {k: unshared_copy(v) for k, v in data.items()}
@@ -407,6 +408,16 @@ def validity_warnings(case):
     Each message names the key; the stages store them in every dataset (``model_validity``)
     and the workflow prints them before any job. Inputs beyond the hard limits
     (:data:`MACH_REFUSE`) are refused by :func:`validate_case` instead.
+
+    Parameters
+    ----------
+    case : mapping
+        Validated case.
+
+    Returns
+    -------
+    list of str
+        One message per range left, naming the key; empty when there is none.
     """
     out = []
     soil = case["soil"]
@@ -488,7 +499,15 @@ def _poisson_ratio(c_p, c_s):
 
 
 def check_speed(case, fail):
-    """Refuse a speed from :data:`MACH_REFUSE` of the Rayleigh speed; ``fail(key, reason)`` raises."""
+    """Refuse a speed from :data:`MACH_REFUSE` of the Rayleigh speed.
+
+    Parameters
+    ----------
+    case : mapping
+        Case with ``speed`` and ``soil.c_p``, ``soil.c_s``.
+    fail : callable
+        ``fail(key, reason)``, which raises the caller's error.
+    """
     mach = case["speed"] / _rayleigh_speed(case["soil"]["c_p"], case["soil"]["c_s"])
     if mach >= MACH_REFUSE:
         fail("speed", f"{case['speed']} m/s is Mach {mach:.2f} of the Rayleigh speed: the quasi-static "
