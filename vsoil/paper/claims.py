@@ -81,12 +81,44 @@ def _verdict(ok):
 
 
 def base_status(status):
-    """The verdict without its qualifier (``not reproduced (premise absent)`` -> ``not reproduced``)."""
+    """Return the verdict without its qualifier (``not reproduced (premise absent)`` -> ``not reproduced``).
+
+    Parameters
+    ----------
+    status : str
+        A status of :data:`STATUSES`.
+
+    Returns
+    -------
+    str
+        The status without a parenthesised qualifier.
+    """
     return NOT if status == PREMISE_ABSENT else status
 
 
 def part(label, verdict, evidence):
-    """One part of a claim: ``verdict`` True/False or :data:`READING` / :data:`UNTESTED`."""
+    """Make one part of a claim: ``verdict`` True/False or :data:`READING` / :data:`UNTESTED`.
+
+    Parameters
+    ----------
+    label : str
+        What the part checks.
+    verdict : bool or str
+        True/False, or :data:`READING` (depends on an unstated reading) or
+        :data:`UNTESTED`.
+    evidence : str
+        The numbers behind the verdict.
+
+    Returns
+    -------
+    tuple
+        ``(label, verdict, evidence)`` with the verdict normalised.
+
+    Raises
+    ------
+    ValueError
+        If ``verdict`` is none of the accepted values.
+    """
     if verdict is True or verdict is np.True_:
         v = HOLDS
     elif verdict is False or verdict is np.False_:
@@ -99,11 +131,21 @@ def part(label, verdict, evidence):
 
 
 def combine(parts):
-    """Status of a claim from the verdicts of its parts.
+    """Combine the verdicts of a claim's parts into its status.
 
     All hold -> reproduced; all hold or depend on the reading -> ambiguous; some hold
     (or hold under some reading) -> partly reproduced; none -> not reproduced. A part
     that cannot be tested does not hold.
+
+    Parameters
+    ----------
+    parts : sequence of tuple
+        Parts made by :func:`part`.
+
+    Returns
+    -------
+    str
+        The status.
     """
     vs = [p[1] for p in parts]
     if not vs:
@@ -125,11 +167,31 @@ def _fmt_parts(parts):
 
 
 def parts_row(id_, claim, paper, parts, diagnosis="", *, premise=None):
-    """A claim from its parts (:func:`part`) and, optionally, its premise.
+    """Build a claim row from its parts (:func:`part`) and, optionally, its premise.
 
     ``premise`` is ``(label, present, evidence)``: the situation the claim speaks
     about. When it never occurs in our results the row is ``not reproduced (premise
     absent)`` whatever the parts give (their evidence is still reported).
+
+    Parameters
+    ----------
+    id_ : str
+        Claim id of targets.md.
+    claim : str
+        The claim, in short.
+    paper : str
+        What the paper says or shows.
+    parts : sequence of tuple
+        Parts made by :func:`part`.
+    diagnosis : str, optional
+        Explanation of the verdict.
+    premise : tuple, optional
+        ``(label, present, evidence)``.
+
+    Returns
+    -------
+    dict
+        The row ``{id, claim, paper, ours, status, diagnosis}``.
     """
     ours = _fmt_parts(parts)
     if premise is not None:
@@ -142,10 +204,20 @@ def parts_row(id_, claim, paper, parts, diagnosis="", *, premise=None):
 
 
 def combine_readings(statuses):
-    """Status of a claim evaluated under several readings of its input case.
+    """Combine the statuses of a claim evaluated under several readings of its input case.
 
     The same verdict under every reading is kept; reproduced under some reading only
     -> ambiguous; partly (or ambiguous) under some -> partly reproduced; else not.
+
+    Parameters
+    ----------
+    statuses : sequence of str
+        Status under each reading.
+
+    Returns
+    -------
+    str
+        The combined status.
     """
     s = set(statuses)
     if len(s) == 1:
@@ -158,7 +230,26 @@ def combine_readings(statuses):
 
 
 def readings_row(id_, claim, paper, by_reading, diagnosis=""):
-    """One row from per-reading rows ``{reading: row}`` (e.g. CLAY-2MS (i) and (ii))."""
+    """Build one row from per-reading rows ``{reading: row}`` (e.g. CLAY-2MS (i) and (ii)).
+
+    Parameters
+    ----------
+    id_ : str
+        Claim id.
+    claim : str
+        The claim, in short.
+    paper : str
+        What the paper says or shows.
+    by_reading : dict
+        Reading -> row.
+    diagnosis : str, optional
+        Explanation of the verdict.
+
+    Returns
+    -------
+    dict
+        The combined row.
+    """
     status = combine_readings([r["status"] for r in by_reading.values()])
     ours = " | ".join(f"reading ({k}): {r['ours']} -> {r['status']}" for k, r in by_reading.items())
     diags = [d for d in (diagnosis, *(r["diagnosis"] for r in by_reading.values())) if d]
@@ -166,10 +257,34 @@ def readings_row(id_, claim, paper, by_reading, diagnosis=""):
 
 
 def x_row(id_, claim, check, residual, criterion, passes, detail, diagnosis):
-    """A consistency row: ``ours`` starts with ``residual <value>`` and its criterion.
+    """Build a consistency row: ``ours`` starts with ``residual <value>`` and its criterion.
 
     ``passes`` is the verdict of the criterion for the pipeline's (admissible) reading;
     ``diagnosis`` says what the printed form gives where it differs.
+
+    Parameters
+    ----------
+    id_ : str
+        Check id (X1 ...).
+    claim : str
+        The check, in short.
+    check : str
+        How it is computed.
+    residual : float
+        Measured residual [unit of the check].
+    criterion : str
+        Pass criterion.
+    passes : bool
+        Whether the criterion holds.
+    detail : str
+        Further numbers.
+    diagnosis : str
+        What the printed form gives where it differs.
+
+    Returns
+    -------
+    dict
+        The row.
     """
     residual = float(residual)
     if not math.isfinite(residual):
@@ -179,14 +294,43 @@ def x_row(id_, claim, check, residual, criterion, passes, detail, diagnosis):
 
 
 def sort_rows(rows):
-    """Rows in the order of :data:`CLAIM_IDS` (unknown ids last, in their order)."""
+    """Sort rows in the order of :data:`CLAIM_IDS` (unknown ids last, in their order).
+
+    Parameters
+    ----------
+    rows : list of dict
+        Claim rows.
+
+    Returns
+    -------
+    list of dict
+        The sorted rows.
+    """
     order = {k: i for i, k in enumerate(CLAIM_IDS)}
     return sorted(rows, key=lambda r: order.get(r["id"], len(order)))
 
 
 def check_rows(rows, *, complete=False):
-    """Raise ``ValueError`` on duplicate ids, unknown statuses, X rows without a
-    numeric residual, or (``complete=True``) ids different from :data:`CLAIM_IDS`."""
+    """Check claim rows: unique ids, known statuses, numeric residuals of X rows, optionally completeness.
+
+    Parameters
+    ----------
+    rows : list of dict
+        Claim rows.
+    complete : bool, optional
+        Also require the ids to be exactly :data:`CLAIM_IDS`.
+
+    Returns
+    -------
+    list of dict
+        ``rows``, unchanged.
+
+    Raises
+    ------
+    ValueError
+        On duplicate ids, unknown statuses, X rows without a numeric residual, or
+        (``complete=True``) ids different from :data:`CLAIM_IDS`.
+    """
     ids = [r["id"] for r in rows]
     dup = sorted({i for i in ids if ids.count(i) > 1})
     if dup:
@@ -204,7 +348,18 @@ def check_rows(rows, *, complete=False):
 
 
 def residual_of(row):
-    """The measured residual of a consistency row (``ours`` = ``residual <number> ...``), else None."""
+    """Return the measured residual of a consistency row (``ours`` = ``residual <number> ...``), else None.
+
+    Parameters
+    ----------
+    row : dict
+        Claim row.
+
+    Returns
+    -------
+    float or None
+        The residual.
+    """
     words = str(row["ours"]).split()
     if len(words) < 2 or words[0] != "residual":
         return None
@@ -291,7 +446,19 @@ def _band_max(ds, values, f0, factor=1.5):
 
 
 def sinkage_readings(case):
-    """z_rms [m] of a case under each eq (35) reading and both eq (33) conventions."""
+    """Compute z_rms of a case under each eq (35) reading and both eq (33) conventions.
+
+    Parameters
+    ----------
+    case : mapping
+        Validated case.
+
+    Returns
+    -------
+    dict
+        Reading (``"a"``, ``"b"``, ``"c"``, ``"none"``) -> ``(z_rms_df,
+        z_rms_domega)`` [m].
+    """
     out = {}
     for reading in ("a", "b", "c", "none"):
         out[reading] = _z(_variant(case, roughness__contact_filter=reading))
@@ -324,7 +491,21 @@ def _z_claim(id_, claim, paper_m, case, label):
 
 
 def linear_claims(datasets, cases):
-    """Rows for the Section 2 claims (targets.md A-F) from the linear datasets."""
+    """Build the rows for the Section 2 claims (targets.md A-F) from the linear datasets.
+
+    Parameters
+    ----------
+    datasets : mapping
+        Role (``"REF-CLAY"``, ``"CLAY-2MS-i"``, ``"CLAY-2MS-ii"``, ``"LOAM"``) ->
+        linear dataset.
+    cases : mapping
+        Role -> validated case.
+
+    Returns
+    -------
+    list of dict
+        Claim rows.
+    """
     rows = []
     clay, loam = datasets["REF-CLAY"], datasets["LOAM"]
     c_clay, c_loam = cases["REF-CLAY"], cases["LOAM"]
@@ -659,7 +840,20 @@ def linear_claims(datasets, cases):
 
 
 def rheology_claims(rheo, case):
-    """Rows for App. A-C (targets.md I, J; P67) from the REF-CLAY rheology dataset and case."""
+    """Build the rows for App. A-C (targets.md I, J; P67) from the REF-CLAY rheology dataset and case.
+
+    Parameters
+    ----------
+    rheo : xarray.Dataset
+        Rheology dataset of REF-CLAY.
+    case : mapping
+        Validated REF-CLAY case.
+
+    Returns
+    -------
+    list of dict
+        Claim rows.
+    """
     from .. import nonlinear as nlm
     from .. import rheology as rh
 
@@ -804,8 +998,27 @@ def _resonance_contrast(ds, name, band=(0.5, 20.0)):
 
 
 def nonlinear_claims(lin, nl, bin_rows, case):
-    """Rows for Section 3 (targets.md G, and P6, P34) from REF-CLAY's linear and
-    non-linear datasets and its grid-study table (:func:`vsoil.study.stages.bin_width_rows`)."""
+    """Build the rows for Section 3 (targets.md G, and P6, P34) from REF-CLAY's datasets.
+
+    Uses the linear and non-linear datasets and the grid-study table
+    (:func:`vsoil.study.stages.bin_width_rows`).
+
+    Parameters
+    ----------
+    lin : xarray.Dataset
+        Linear dataset of REF-CLAY.
+    nl : xarray.Dataset
+        Non-linear dataset of REF-CLAY.
+    bin_rows : list of dict
+        Grid-study table rows.
+    case : mapping
+        Validated REF-CLAY case.
+
+    Returns
+    -------
+    list of dict
+        Claim rows.
+    """
     from .. import nonlinear as nlm
     from ..rheology import keedwell_rate
 
@@ -956,7 +1169,20 @@ def nonlinear_claims(lin, nl, bin_rows, case):
 
 
 def wayside_claims(way, case):
-    """Rows for Section 4 (targets.md H) from REF-CLAY's wayside dataset."""
+    """Build the rows for Section 4 (targets.md H) from REF-CLAY's wayside dataset.
+
+    Parameters
+    ----------
+    way : xarray.Dataset
+        Wayside dataset of REF-CLAY.
+    case : mapping
+        Validated REF-CLAY case.
+
+    Returns
+    -------
+    list of dict
+        Claim rows.
+    """
     from .. import farfield
 
     rows = []
@@ -997,7 +1223,20 @@ def wayside_claims(way, case):
 
 
 def summary_claims(datasets, cases):
-    """Rows for the summary claims P68-P72 from the linear datasets."""
+    """Build the rows for the summary claims P68-P72 from the linear datasets.
+
+    Parameters
+    ----------
+    datasets : mapping
+        Role -> linear dataset.
+    cases : mapping
+        Role -> validated case.
+
+    Returns
+    -------
+    list of dict
+        Claim rows.
+    """
     rows = []
     clay = datasets["REF-CLAY"]
     f = clay["frequency"].values
@@ -1103,8 +1342,27 @@ def summary_claims(datasets, cases):
 
 
 def consistency_claims(datasets, cases, rheo=None, nl=None):
-    """Rows X1-X12: each check computed, with its measured residual, from the linear
-    datasets, the cases, REF-CLAY's rheology dataset (X11, X12) and non-linear dataset (X4)."""
+    """Build the rows X1-X12: each check computed, with its measured residual.
+
+    From the linear datasets, the cases, REF-CLAY's rheology dataset (X11, X12)
+    and non-linear dataset (X4).
+
+    Parameters
+    ----------
+    datasets : mapping
+        Role -> linear dataset.
+    cases : mapping
+        Role -> validated case.
+    rheo : xarray.Dataset, optional
+        Rheology dataset of REF-CLAY.
+    nl : xarray.Dataset, optional
+        Non-linear dataset of REF-CLAY.
+
+    Returns
+    -------
+    list of dict
+        Consistency rows.
+    """
     from .. import halfspace, linear
     from .. import nonlinear as nlm
     from .. import rheology as rh
@@ -1429,13 +1687,26 @@ def _feature_verdict(row):
 
 
 def figure_claims(rows, datasets, *, nl=None, rheo=None, figures=None):
-    """Rows F4-FA3: the paper's figure against ours.
+    """Build the rows F4-FA3: the paper's figure against ours.
 
-    ``rows`` are the claim rows already built (their verdicts are the figure's
-    features); ``datasets`` the linear datasets by role; ``nl`` REF-CLAY's non-linear
-    dataset, ``rheo`` its rheology dataset; ``figures`` maps a figure id to
-    ``{"file": path, "xlim": (lo, hi), "ylim": (lo, hi)}`` of the figure the pipeline
-    drew (None: not checked).
+    Parameters
+    ----------
+    rows : list of dict
+        The claim rows already built (their verdicts are the figure's features).
+    datasets : mapping
+        Role -> linear dataset.
+    nl : xarray.Dataset, optional
+        Non-linear dataset of REF-CLAY.
+    rheo : xarray.Dataset, optional
+        Rheology dataset of REF-CLAY.
+    figures : mapping, optional
+        Figure id -> ``{"file": path, "xlim": (lo, hi), "ylim": (lo, hi)}`` of the
+        figure the pipeline drew (None: not checked).
+
+    Returns
+    -------
+    list of dict
+        Figure rows.
     """
     by_id = {r["id"]: r for r in rows}
     figures = figures or {}
@@ -1527,12 +1798,32 @@ def _fmt_win(win):
 
 
 def build_claims(datasets, cases, *, rheo=None, nl=None, bin_rows=None, way=None, figures=None):
-    """Every row, in :data:`CLAIM_IDS` order, from the inputs that are given.
+    """Build every row, in :data:`CLAIM_IDS` order, from the inputs that are given.
 
-    ``datasets``/``cases``: linear datasets and case dicts by role; ``rheo``, ``nl``
-    (with ``bin_rows``) and ``way``: REF-CLAY's rheology, non-linear and wayside
-    datasets; ``figures`` as in :func:`figure_claims`. Rows whose inputs are missing
-    are left out; :func:`check_rows` with ``complete=True`` finds them.
+    Rows whose inputs are missing are left out; :func:`check_rows` with
+    ``complete=True`` finds them.
+
+    Parameters
+    ----------
+    datasets : mapping
+        Role -> linear dataset.
+    cases : mapping
+        Role -> validated case.
+    rheo : xarray.Dataset, optional
+        Rheology dataset of REF-CLAY.
+    nl : xarray.Dataset, optional
+        Non-linear dataset of REF-CLAY (with ``bin_rows``).
+    bin_rows : list of dict, optional
+        Grid-study table rows.
+    way : xarray.Dataset, optional
+        Wayside dataset of REF-CLAY.
+    figures : mapping, optional
+        As in :func:`figure_claims`.
+
+    Returns
+    -------
+    list of dict
+        The claim rows.
     """
     ref = cases["REF-CLAY"]
     rows = linear_claims(datasets, cases)
@@ -1549,7 +1840,18 @@ def build_claims(datasets, cases, *, rheo=None, nl=None, bin_rows=None, way=None
 
 
 def status_counts(rows):
-    """{status: number of rows} in :data:`STATUSES` order (statuses with no row left out)."""
+    """Count the rows per status, in :data:`STATUSES` order (statuses with no row left out).
+
+    Parameters
+    ----------
+    rows : list of dict
+        Claim rows.
+
+    Returns
+    -------
+    dict
+        Status -> number of rows.
+    """
     counts = {}
     for r in rows:
         counts[r["status"]] = counts.get(r["status"], 0) + 1
@@ -1557,7 +1859,17 @@ def status_counts(rows):
 
 
 def write_claims(rows, *, md, csv):
-    """Write the claims table as Markdown and CSV."""
+    """Write the claims table as Markdown and CSV.
+
+    Parameters
+    ----------
+    rows : list of dict
+        Claim rows.
+    md : str or path-like
+        Markdown output file.
+    csv : str or path-like
+        CSV output file.
+    """
     import csv as _csv
 
     check_rows(rows)
