@@ -162,3 +162,19 @@ def test_errors(ref_case):
         solve_many([ref_case], receptance="guess")
     with pytest.raises(ValueError, match="labels"):
         solve_many([ref_case, ref_case], labels=["a", "a"])
+
+
+def test_batch_passive_loss_factor_form_matches_single_case_solve(paper_study):
+    import copy as _copy
+
+    from vsoil.study.config import validate_case
+    from vsoil.study.stages import linear_solution
+
+    case = _copy.deepcopy(paper_study["cases"]["ref_clay"])
+    case["soil"]["loss_factor_form"] = "passive"
+    case = validate_case(case)
+    one = linear_solution(case)
+    assert np.all(one.K_soil.imag >= 0)
+    many = batch.solve_many([case, paper_study["cases"]["ref_clay"]], receptance="exact")
+    np.testing.assert_allclose(many.z_rms_df[0], one.z_rms_df, rtol=1e-12)
+    assert many.z_rms_df[0] != many.z_rms_df[1]

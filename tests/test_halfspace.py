@@ -184,3 +184,19 @@ def test_negative_poisson_ratio_is_accepted_by_halfspace():
     kw = dict(c_p=130.0, c_s=100.0, rho=1500.0, radius=0.2)  # nu < 0
     f = np.array([0.0, 5.0, 80.0])
     assert_allclose(hs.receptance(f, **kw), hs.receptance(f, method="contour", **kw), rtol=1e-8)
+
+
+def test_passive_loss_factor_form_keeps_modulus_and_is_passive():
+    """Eq (14) as printed is active where 1/alpha is mass-like (claims X4); the passive form
+    keeps |K_soil|, equals eq (14) where Re(1/alpha) >= 0 and has Im K_soil >= 0 everywhere."""
+    f = np.geomspace(0.1, 1000.0, 400)
+    alpha = hs.receptance(f, c_p=300.0, c_s=60.0, rho=1275.5, radius=0.178)
+    paper = hs.soil_stiffness(alpha, 2.25)
+    passive = hs.soil_stiffness(alpha, 2.25, form="passive")
+    stiff = (1.0 / alpha).real >= 0
+    assert np.any(paper.imag < 0) and not np.all(stiff)   # the printed form is active up there
+    assert np.all(passive.imag >= 0)
+    np.testing.assert_allclose(np.abs(passive), np.abs(paper), rtol=1e-12)
+    np.testing.assert_allclose(passive[stiff], paper[stiff], rtol=1e-12)
+    with pytest.raises(ValueError, match="form"):
+        hs.soil_stiffness(alpha, 2.25, form="other")

@@ -676,10 +676,16 @@ def receptance(frequency, *, c_p, c_s, rho, radius, method="fast"):
     return (-pref * integral).reshape(f.shape).astype(np.complex128)
 
 
-def soil_stiffness(alpha, eta):
+def soil_stiffness(alpha, eta, form="paper"):
     """Compute the soil dynamic stiffness with the compaction loss factor, eq (14).
 
     .. math:: K_{soil} = \\frac{1 + i\\eta}{\\alpha}
+
+    As printed, (1 + i eta) also rotates the mass-like part of 1/alpha (Re(1/alpha) < 0,
+    above about 120 Hz for the paper's soft clay) into Im K_soil < 0: an active soil that
+    feeds power into the vehicle (claims X4). ``form="passive"`` gives the loss factor
+    the sign of the reactance, K = (1 + i eta sgn Re(1/alpha))/alpha: the same |K_soil|,
+    identical to eq (14) where Re(1/alpha) >= 0, and Im K_soil >= 0 everywhere.
 
     Parameters
     ----------
@@ -688,6 +694,8 @@ def soil_stiffness(alpha, eta):
         already carries the radiation damping (Im(1/alpha) > 0).
     eta : float or array_like
         Loss factor of the soil :term:`eta` (compaction damping), >= 0 [-].
+    form : {"paper", "passive"}
+        Eq (14) as printed, or the passive form (above).
 
     Returns
     -------
@@ -706,7 +714,12 @@ def soil_stiffness(alpha, eta):
         raise ValueError(f"eta must be finite and >= 0, got {eta!r}")
     if not np.all(np.isfinite(alpha)) or np.any(alpha == 0):
         raise ValueError("alpha must be finite and non-zero")
-    return (1.0 + 1j * eta) / alpha
+    if form == "paper":
+        return (1.0 + 1j * eta) / alpha
+    if form != "passive":
+        raise ValueError(f"form must be 'paper' or 'passive', got {form!r}")
+    k_el = 1.0 / alpha
+    return k_el * (1.0 + 1j * eta * np.where(k_el.real >= 0, 1.0, -1.0))
 
 
 # ---------------------------------------------------------------------------

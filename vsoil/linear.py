@@ -368,7 +368,7 @@ class LinearSolution(Solution):
 
 
 def solve(frequency, *, soil, vehicle, radius, speed, roughness_params, sinkage_band,
-          receptance_method="fast"):
+          receptance_method="fast", loss_factor_form="paper"):
     """Solve the linear vehicle-soil problem over a frequency grid, eqs (10)-(33).
 
     Parameters
@@ -390,6 +390,8 @@ def solve(frequency, *, soil, vehicle, radius, speed, roughness_params, sinkage_
         ``(f_lo, f_hi)`` of the z_rms integral [Hz].
     receptance_method : str, optional
         Passed to :func:`vsoil.halfspace.receptance`.
+    loss_factor_form : {"paper", "passive"}
+        Form of eq (14), passed to :func:`vsoil.halfspace.soil_stiffness`.
 
     Returns
     -------
@@ -402,7 +404,7 @@ def solve(frequency, *, soil, vehicle, radius, speed, roughness_params, sinkage_
         f, c_p=float(soil.c_p), c_s=float(soil.c_s), rho=float(soil.rho), radius=radius,
         method=receptance_method,
     )
-    K_soil = halfspace.soil_stiffness(alpha, float(soil.eta))
+    K_soil = halfspace.soil_stiffness(alpha, float(soil.eta), form=loss_factor_form)
     K_veh = vehicle.dynamic_stiffness(omega)
     K_sys = system_stiffness(K_soil, K_veh)
     F, Y_soil, Y_veh = contact_response(K_soil, K_veh, Y)

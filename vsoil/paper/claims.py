@@ -1452,8 +1452,8 @@ def consistency_claims(datasets, cases, rheo=None, nl=None):
                       f"into the soil reaches {float(power.min()):.2e} W",
                       f"where: eq (14) (1 + i eta)/alpha with eta = {eta_c:.2f}; why: above "
                       f"{_intervals(f, K_el.real < 0)[0][0]:.0f} Hz Re(1/alpha) < 0 (mass-like) and the factor "
-                      "(1 + i eta) rotates it into Im K < 0: an active soil; admissible alternative (computed here, not "
-                      "a solver option yet): the loss factor with the sign of the reactance, "
+                      "(1 + i eta) rotates it into Im K < 0: an active soil; admissible alternative (the solver option "
+                      "soil.loss_factor_form: passive): the loss factor with the sign of the reactance, "
                       "K = (1 + i eta sgn Re(1/alpha))/alpha, identical to (14) where Re(1/alpha) >= 0 and passive "
                       f"everywhere; it keeps |K_soil| (to {same_mod:.0e}), so P11-P15 and Figs 5, 6 are unchanged, "
                       f"changes |Y_soil| by at most {100 * dys:.1f} % (above 120 Hz) and z_rms by "

@@ -725,6 +725,9 @@ def _solve_chunk(f, delta_f, prep, alpha, names):
     Y = np.sqrt(2.0 * delta_f * S_YY)  # eq (23)
     eta = _col([float(p.soil.eta) for p in prep])
     K_soil = (1.0 + 1j * eta) / alpha  # eq (14)
+    passive = np.array([p.case["soil"].get("loss_factor_form", "paper") == "passive" for p in prep])
+    if passive.any():  # eq (14) with the sign of the reactance (vsoil.halfspace.soil_stiffness)
+        K_soil[passive] = halfspace.soil_stiffness(alpha[passive], eta[passive], form="passive")
     if not np.all(np.isfinite(K_soil)):
         raise ValueError("non-finite soil stiffness (receptance zero or non-finite)")
     K_veh, T_U, T_S = _vehicle_transfer(omega, [p.vehicle for p in prep])

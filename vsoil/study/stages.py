@@ -62,6 +62,7 @@ def linear_solution(case, soil=None, receptance_method="fast"):
         case_frequencies(case), soil=soil, vehicle=vehicle_from_config(case["vehicle"]),
         radius=case["contact_radius"], speed=case["speed"], roughness_params=case["roughness"],
         sinkage_band=case["sinkage_band"], receptance_method=receptance_method,
+        loss_factor_form=case["soil"]["loss_factor_form"],
     )
 
 

@@ -98,6 +98,7 @@ $defs:
           density_reading: {enum: [wet, dry], default: wet, description: "gamma in eq (2): wet gamma_d (1 + w/100) or dry gamma_d."}
           specific_energy: {$ref: "#/$defs/positive", default: 22000.0, description: "Proctor specific energy per blow [J/m^3] (0.022 J/cm^3)."}
           allow_negative_poisson: {type: boolean, default: false, description: "Accept c_P/c_S < sqrt(2) (negative Poisson's ratio)."}
+          loss_factor_form: {enum: [paper, passive], default: paper, description: "Eq (14) as printed, (1 + i eta)/alpha (active, Im K_soil < 0, where Re(1/alpha) < 0), or passive: (1 + i eta sgn Re(1/alpha))/alpha (vsoil.halfspace.soil_stiffness)."}
       vehicle:
         type: object
         additionalProperties: false
