@@ -10,14 +10,18 @@ input. Formats:
   ``phi_N_per_s,t_s,x_m`` or displacement-controlled ``psi_m_per_s,F_N,x_m``, one row
   per sample, curves told apart by their rate.
 
-``#`` comment lines and blank lines are allowed in all of them.
+``#`` comment lines and blank lines are allowed in all of them. A path that is a
+directory or not a regular file (a device such as ``/dev/zero``, a FIFO, a socket) raises
+``ValueError`` saying so (:func:`data_file_problem`) before anything is read.
 """
 
 from __future__ import annotations
 
 import csv
 import math
+import os
 import re
+import stat
 
 import numpy as np
 
@@ -25,6 +29,36 @@ from ..profile import MIN_PROFILE_SAMPLES, PROFILE_HEADER, SPACING_RTOL
 from ..seismic import uniform_time_step
 
 _OFFSET_RE = re.compile(r"^offset_([-+0-9.eE]+)m$")
+
+_FILE_KINDS = ((stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+               (stat.S_ISFIFO, "a FIFO"), (stat.S_ISSOCK, "a socket"))
+
+
+def data_file_problem(path):
+    """Why ``path`` is not a readable data file, or ``None`` if it is a regular file.
+
+    ``"not found"``, ``"is a directory"`` or ``"is not a regular file (a character
+    device)"`` (block device, FIFO, socket): a directory or ``/dev/zero`` given as a data
+    file is named as such, not reported missing (and a device is never read).
+    """
+    try:
+        mode = os.stat(path).st_mode
+    except (FileNotFoundError, NotADirectoryError):
+        return "not found (a broken symbolic link)" if os.path.islink(path) else "not found"
+    if stat.S_ISDIR(mode):
+        return "is a directory"
+    if not stat.S_ISREG(mode):
+        kind = next((name for test, name in _FILE_KINDS if test(mode)), "a special file")
+        return f"is not a regular file ({kind})"
+    return None
+
+
+def _open_data(path):
+    """``open(path)`` for a reader, refusing a directory or a device with a ValueError."""
+    problem = data_file_problem(path)
+    if problem is not None and not problem.startswith("not found"):
+        raise ValueError(f"{path}: {problem}, not a data file")
+    return open(path, newline="")  # a missing file: FileNotFoundError naming it
 
 
 def read_geophone_csv(path):
@@ -48,7 +82,7 @@ def read_geophone_csv(path):
     offsets : numpy.ndarray
         Distances [m].
     """
-    with open(path, newline="") as fh:
+    with _open_data(path) as fh:
         rows = [r for r in csv.reader(line for line in fh if not line.lstrip().startswith("#"))
                 if r and any(c.strip() for c in r)]
     if not rows:
@@ -120,7 +154,7 @@ def read_profile_csv(path):
         a wrong header, a row without two fields, a non-numeric, NaN or inf value, too
         few rows, a non-increasing or non-uniform distance.
     """
-    with open(path, newline="") as fh:
+    with _open_data(path) as fh:
         lines = fh.read().splitlines()
     rows = [(i, ln) for i, ln in enumerate(lines, start=1)
             if ln.strip() and not ln.lstrip().startswith("#")]
@@ -173,7 +207,7 @@ def read_oedometer_csv(path, kind="force"):
     """Read oedometer curves (format in the module docstring) as :func:`rheology.fit_oedometer` input."""
     if kind not in OEDOMETER_HEADERS:
         raise ValueError(f"{path}: kind must be 'force' or 'displacement', got {kind!r}")
-    with open(path, newline="") as fh:
+    with _open_data(path) as fh:
         rows = [r for r in csv.reader(line for line in fh if not line.lstrip().startswith("#")) if r]
     if not rows:
         raise ValueError(f"{path}: empty oedometer CSV")

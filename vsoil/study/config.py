@@ -286,7 +286,7 @@ def _resolve_raw_inputs(study, prefix, base):
 
 def _check_data_files(case, where, prefix, base):
     """Read every data file a case names, so malformed data fails before any job runs."""
-    from ..io.readers import read_geophone_csv, read_oedometer_csv
+    from ..io.readers import data_file_problem, read_geophone_csv, read_oedometer_csv
     from ..rheology import validate_oedometer_curves
 
     for test, spec in case.get("rheology_tests", {}).items():
@@ -294,8 +294,9 @@ def _check_data_files(case, where, prefix, base):
             continue
         key = f"{prefix}{where}.rheology_tests.{test}.file"
         path = base / spec["file"]
-        if not path.is_file():
-            raise ConfigError(f"{key}: {spec['file']!r} not found in {base}")
+        problem = data_file_problem(path)  # not found, a directory, a device
+        if problem is not None:
+            raise ConfigError(f"{key}: {spec['file']!r} {problem} (in {base})")
         try:
             if test == "seismic":
                 read_geophone_csv(path)
