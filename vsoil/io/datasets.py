@@ -12,6 +12,7 @@ reassembles them. See ``docs/datasets.md``.
 
 from __future__ import annotations
 
+import errno
 import os
 from pathlib import Path
 
@@ -156,15 +157,41 @@ def _join_complex(ds):
     return out
 
 
+def _write_all(fd, payload):
+    """os.write until every byte is out (a short write is not an error)."""
+    view = memoryview(payload)
+    while view:
+        view = view[os.write(fd, view):]
+
+
 def write_netcdf(ds, path):
-    """Write ``ds`` atomically (temporary file, then rename) with complex as _real/_imag."""
+    """Write ``ds`` as netCDF-4, atomically: in memory, to a temporary file, then rename.
+
+    Complex values become _real/_imag pairs. The file is encoded in memory first, so every
+    disk write is a plain ``os.write``; on any failure the temporary file is removed (no
+    partial file is left), and a full disk raises ``OSError(ENOSPC)`` naming the file and
+    "no space left on device".
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
     flat = _split_complex(ds)
     encoding = {name: {"zlib": True, "complevel": 4} for name in flat.data_vars if flat[name].ndim > 0}
-    flat.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
-    os.replace(tmp, path)
+    payload = flat.to_netcdf(None, engine="netcdf4", encoding=encoding)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.{os.urandom(4).hex()}.tmp")
+    try:
+        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+        try:
+            _write_all(fd, payload)
+            os.fsync(fd)
+        finally:
+            os.close(fd)
+        os.replace(tmp, path)
+    except BaseException as exc:
+        tmp.unlink(missing_ok=True)
+        if isinstance(exc, OSError) and exc.errno == errno.ENOSPC:
+            raise OSError(errno.ENOSPC, f"cannot write {path}: no space left on device "
+                                        f"({len(payload)} bytes to write); no partial file was left") from exc
+        raise
     return path
 
 
