@@ -8,6 +8,12 @@ Complex values in netCDF: each complex variable ``X`` is written as two float64
 variables ``X_real`` and ``X_imag`` (attribute ``complex_part`` = "real"/"imag",
 and ``complex_of`` = "X"), readable by any netCDF reader. :func:`read_netcdf`
 reassembles them. See ``docs/datasets.md``.
+
+Files follow CF-1.8 (checked with cfchecker, ``tests/test_cf.py``): string-valued
+dimension coordinates are written as char label variables ``<dim>_name`` (attribute
+``label_of``), a unit with a fractional or symbolic exponent is given as ``vsoil_units``
+(UDUNITS has integer exponents only), ``flag_values`` take their variable's type, and a
+full disk is reported as such with no partial file left behind.
 """
 
 from __future__ import annotations
@@ -22,6 +28,24 @@ import xarray as xr
 import vsoil
 
 from ..rheology import EULER_SCHEMES
+
+#: Global ``Conventions``: the newest CF version that cfchecker (4.1.0) verifies.
+CONVENTIONS = "CF-1.8"
+#: Global ``complex_convention`` of a file holding complex values (not a CF convention).
+COMPLEX_CONVENTION = ("complex variable X stored as float64 X_real and X_imag, "
+                      "attributes complex_of = X, complex_part = real|imag")
+
+
+def _non_udunits(units, meaning):
+    """Attributes for a unit UDUNITS cannot express (fractional or symbolic exponent).
+
+    No CF ``units`` (UDUNITS would misread it, e.g. ``m s-1.75`` as 0.75 m/s); the unit
+    is kept as text in ``vsoil_units`` and explained in ``comment``.
+    """
+    return {"vsoil_units": units,
+            "comment": f"unit {units} = {meaning}; kept out of the CF units attribute because "
+                       "UDUNITS has integer exponents only"}
+
 
 # name -> (units, long_name, equation)
 LINEAR_VARIABLES = {
@@ -78,7 +102,7 @@ def _base_attrs(case, stage):
         "title": f"vsoil {stage} stage",
         "source": f"vsoil {vsoil.__version__}",
         "references": "Hildebrand, Keskinen & Romero Navarrete, J. Terramechanics 45 (2008) 121-136",
-        "Conventions": "CF-1.10 (complex values as _real/_imag pairs)",
+        "Conventions": CONVENTIONS,
         "time_convention": "exp(+i omega t)",
         "case": json.dumps(case, sort_keys=True),
     }
@@ -105,8 +129,11 @@ def soil_dataset(soil, case):
         name: xr.Variable((), float(np.asarray(getattr(soil, name))), _attrs(SOIL_VARIABLES, name))
         for name in SOIL_VARIABLES
     }
+    reading = case["soil"]["density_reading"]
+    # eq (2): the wet reading is the bulk density in natural condition, the dry one the dry density
+    data["rho"].attrs["standard_name"] = "soil_density" if reading == "wet" else "dry_soil_density"
     ds = xr.Dataset(data, attrs=_base_attrs(case, "soil characterization"))
-    ds.attrs["density_reading"] = case["soil"]["density_reading"]
+    ds.attrs["density_reading"] = reading
     return ds
 
 
@@ -142,6 +169,7 @@ def _split_complex(ds):
             out = out.drop_vars(name)
             out[f"{name}_real"] = var.real.assign_attrs({**attrs, "complex_part": "real", "complex_of": name})
             out[f"{name}_imag"] = var.imag.assign_attrs({**attrs, "complex_part": "imag", "complex_of": name})
+            out.attrs["complex_convention"] = COMPLEX_CONVENTION
     return out
 
 
@@ -154,7 +182,46 @@ def _join_complex(ds):
             attrs = {k: v for k, v in ds[name].attrs.items() if k not in ("complex_part", "complex_of")}
             out = out.drop_vars([name, f"{base}_imag"])
             out[base] = (ds[name] + 1j * imag).assign_attrs(attrs)
+    out.attrs.pop("complex_convention", None)
     return out
+
+
+def _string_labels(ds):
+    """String-valued dimension coordinates -> char label variables ``<dim>_name`` (CF 6.1).
+
+    A CF coordinate variable is numeric; the dimension keeps its name, and the labels are an
+    auxiliary coordinate (attribute ``label_of`` = the dimension) that every variable on the
+    dimension names in ``coordinates``. :func:`read_netcdf` restores the index coordinate.
+    """
+    out, encoding = ds, {}
+    for dim in list(ds.dims):
+        if dim in ds.coords and ds[dim].dtype.kind in "OUS":
+            label = f"{dim}_name"
+            values = np.array([str(v) for v in ds[dim].values], dtype=object)
+            out = out.drop_vars(dim).assign_coords(
+                {label: (dim, values, {**ds[dim].attrs, "label_of": dim})})
+            encoding[label] = {"dtype": "S1", "char_dim_name": f"{dim}_strlen", "_Encoding": "utf-8"}
+    return out, encoding
+
+
+def _restore_labels(ds):
+    out = ds
+    for name in list(ds.variables):
+        dim = ds[name].attrs.get("label_of")
+        if dim is not None:
+            attrs = {k: v for k, v in ds[name].attrs.items() if k != "label_of"}
+            values = np.array([str(v) for v in ds[name].values], dtype=object)
+            out = out.drop_vars(name).assign_coords({dim: (dim, values, attrs)})
+    return out
+
+
+def _typed_flags(ds):
+    """``flag_values`` in the type of their variable (CF 3.5), whatever the builder gave."""
+    ds = ds.copy()
+    for var in ds.variables.values():
+        if "flag_values" in var.attrs:
+            var.attrs["flag_values"] = np.asarray(var.attrs["flag_values"]).astype(var.dtype)
+    return ds
 
 
 def _write_all(fd, payload):
@@ -165,17 +232,20 @@ def _write_all(fd, payload):
 
 
 def write_netcdf(ds, path):
-    """Write ``ds`` as netCDF-4, atomically: in memory, to a temporary file, then rename.
+    """Write ``ds`` as CF netCDF-4, atomically: in memory, to a temporary file, then rename.
 
-    Complex values become _real/_imag pairs. The file is encoded in memory first, so every
-    disk write is a plain ``os.write``; on any failure the temporary file is removed (no
-    partial file is left), and a full disk raises ``OSError(ENOSPC)`` naming the file and
-    "no space left on device".
+    Complex values become _real/_imag pairs and string coordinates char label variables.
+    The file is encoded in memory first, so every disk write is a plain ``os.write``; on
+    any failure the temporary file is removed (no partial file is left), and a full disk
+    raises ``OSError(ENOSPC)`` naming the file and "no space left on device".
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    flat = _split_complex(ds)
-    encoding = {name: {"zlib": True, "complevel": 4} for name in flat.data_vars if flat[name].ndim > 0}
+    flat, encoding = _string_labels(_split_complex(ds))
+    flat = _typed_flags(flat)
+    encoding.update({name: {"zlib": True, "complevel": 4} for name in flat.data_vars if flat[name].ndim > 0})
+    # coordinates have no missing values (CF 2.5.1): no _FillValue on them
+    encoding.update({name: {**encoding.get(name, {}), "_FillValue": None} for name in flat.coords})
     payload = flat.to_netcdf(None, engine="netcdf4", encoding=encoding)
     tmp = path.with_name(f".{path.name}.{os.getpid()}.{os.urandom(4).hex()}.tmp")
     try:
@@ -196,9 +266,9 @@ def write_netcdf(ds, path):
 
 
 def read_netcdf(path):
-    """Read a vsoil netCDF file into memory, reassembling complex variables."""
+    """Read a vsoil netCDF file into memory, reassembling complex variables and string labels."""
     with xr.open_dataset(path, engine="netcdf4") as ds:
-        return _join_complex(ds.load())
+        return _restore_labels(_join_complex(ds.load()))
 
 
 # ---------------------------------------------------------------------------
@@ -245,7 +315,7 @@ def nonlinear_dataset(solution, case, soil):
         "converged": s.converged.astype(np.int8), "contraction": s.contraction,
     }
     data = {k: (("frequency",), v, _attrs(NONLINEAR_VARIABLES, k)) for k, v in arrays.items()}
-    data["converged"][2].update(flag_values=[0, 1], flag_meanings="not_converged converged")
+    data["converged"][2].update(flag_values=np.array([0, 1], np.int8), flag_meanings="not_converged converged")
     data.update(_sinkage_scalars(s, case["sinkage_convention"]))
     it_min, it_med, it_max = s.iteration_stats
     scalars = {
@@ -264,6 +334,7 @@ def nonlinear_dataset(solution, case, soil):
                                     "single force amplitude of the statistical linearization")
     for name, (value, units, long_name) in scalars.items():
         data[name] = ((), value, {"units": units, "long_name": long_name})
+    data["all_converged"][2].update(flag_values=[0, 1], flag_meanings="not_all_converged all_converged")
     attrs = _base_attrs(case, "non-linear solve")
     attrs.update(linearization=s.linearization, phi=s.phi, tolerance=s.tolerance,
                  max_iterations=s.max_iterations,
@@ -283,19 +354,24 @@ def rheology_dataset(result, case):
     data, coords = {}, {}
 
     def scalar(name, value, units, long_name, eq):
-        data[name] = ((), float(value), {"units": units, "long_name": long_name, "equation": eq})
+        attrs = {"long_name": long_name, "equation": eq} if units is None else {
+            "units": units, "long_name": long_name, "equation": eq}
+        data[name] = ((), float(value), attrs)
 
     scalar("target_strain", r.target_strain, "1", "Proctor compaction strain per blow, eq (1)", "1")
     if r.proctor_a is not None:
         scalar("proctor_a", r.proctor_a, "Pa-1", "a fitted to the Proctor target strain", "A-1..A-9")
-        scalar("proctor_B", r.proctor_B, "s-1 (Pa s-1)-m", "B of the Proctor fit", "A-1..A-9")
+        scalar("proctor_B", r.proctor_B, None, "B of the Proctor fit", "A-1..A-9")
+        data["proctor_B"][2].update(_non_udunits("s-1 (Pa s-1)-m", "s^-1 (Pa/s)^-m with m = proctor_m"))
         scalar("proctor_m", r.proctor_m, "1", "m held fixed in the Proctor fit", "36")
     if r.proctor_paper is not None:
         h = r.proctor_paper
-        coords["proctor_time"] = ("proctor_time", h.t, {"units": "s", "long_name": "time since impact"})
+        # an auxiliary coordinate on a sample index: the ODE history repeats the instants
+        # where its segments meet, and a CF coordinate variable must be strictly monotonic
+        coords["proctor_time"] = ("proctor_sample", h.t, {"units": "s", "long_name": "time since impact"})
         for name, long_name in (("eps_total", "total strain"), ("eps_elastic", "elastic strain"),
                                 ("eps_compaction", "compaction strain")):
-            data[f"proctor_{name}"] = (("proctor_time",), getattr(h, name),
+            data[f"proctor_{name}"] = (("proctor_sample",), getattr(h, name),
                                        {"units": "1", "long_name": f"Proctor blow {long_name}", "equation": "A-7"})
         scalar("proctor_final_strain", h.final_strain, "1", "settled compaction strain, case rheology", "A-1..A-9")
         scalar("proctor_strain_at_0_014s", h.strain_at_fig_a3_end, "1", "compaction strain at 0.014 s", "A-1..A-9")
@@ -306,13 +382,17 @@ def rheology_dataset(result, case):
                                 {"units": "1", "long_name": "compaction strain at 0.014 s", "equation": "Fig. A2"})
     if r.oedometer_fit is not None:
         fit = r.oedometer_fit
-        for key, units in (("a", "N-1"), ("B", "m s-1 (N s-1)-m"), ("m", "1"), ("k_sample", "N m-1")):
+        for key, units in (("a", "N-1"), ("B", None), ("m", "1"), ("k_sample", "N m-1")):
             value = getattr(fit, key)
             std = getattr(fit, f"{key}_std")
             scalar(f"oedometer_{key}", np.nan if value is None else value, units, f"oedometer fit {key}", "B-3/B-8")
             scalar(f"oedometer_{key}_std", np.nan if std is None else std, units, f"standard uncertainty of {key}", "")
+        for name in ("oedometer_B", "oedometer_B_std"):
+            data[name][2].update(_non_udunits("m s-1 (N s-1)-m", "m s^-1 (N/s)^-m with m = oedometer_m"))
         data["oedometer_identifiable"] = ((), int(fit.identifiable), {"long_name": "a, B, m identifiable",
-                                                                     "message": fit.message, "kind": fit.kind})
+                                                                     "message": fit.message, "kind": fit.kind,
+                                                                     "flag_values": [0, 1],
+                                                                     "flag_meanings": "not_identifiable identifiable"})
         rate, ind = ("phi", "t") if fit.kind == "force" else ("psi", "F")
         flat = [(c[rate], i, x) for c in r.oedometer_curves for i, x in zip(c[ind], c["x"])]
         arr = np.array(flat, float)
@@ -329,7 +409,9 @@ def rheology_dataset(result, case):
         for key in ("m", "m_std", "slope", "eta_ref", "f_ref", "residual_std", "n"):
             scalar(f"seismic_{key}", getattr(s.fit, key), "Hz" if key == "f_ref" else "1",
                    f"seismic fit {key}", "C-6")
-        data["seismic_near_field"] = ((), int(s.near_field), {"long_name": "first receiver within a Rayleigh wavelength"})
+        data["seismic_near_field"] = ((), int(s.near_field), {"long_name": "first receiver within a Rayleigh wavelength",
+                                                              "flag_values": [0, 1],
+                                                              "flag_meanings": "far_field near_field"})
         data["seismic_offsets"] = (("receiver",), np.asarray(r.seismic_offsets), {"units": "m", "long_name": "offsets used"})
     return xr.Dataset(data, coords=coords, attrs=_base_attrs(case, "rheology fits"))
 
@@ -420,6 +502,8 @@ def passage_dataset(result, case, *, seed=None, field=None, ride=None):
         dim = "path_x" if name in PASSAGE_PATH_VARIABLES else "time"
         data[name] = ((dim,), np.asarray(getattr(r, name), float),
                       {"units": units, "long_name": long_name})
+    # the sprung mass is the vehicle body: its displacement from rest, positive up, is CF's heave
+    data["sprung_displacement"][2]["standard_name"] = "platform_heave_up"
     rut = np.asarray(r.rut_depth, float)
     for name, value, long_name in (
         ("rut_mean", rut.mean(), "mean rut depth along the path"),
@@ -431,11 +515,13 @@ def passage_dataset(result, case, *, seed=None, field=None, ride=None):
     if ride is not None:
         for name, units, long_name in (
             ("a_w", "m s-2", "ISO 2631-1 Wk-weighted rms acceleration of the sprung mass"),
-            ("vdv", "m s-1.75", "ISO 2631-1 fourth-power vibration dose value"),
+            ("vdv", None, "ISO 2631-1 fourth-power vibration dose value"),
             ("mtvv", "m s-2", "ISO 2631-1 maximum transient vibration value (1 s)"),
             ("crest_factor", "1", "crest factor of the weighted acceleration"),
         ):
-            data[name] = ((), float(getattr(ride, name)), {"units": units, "long_name": long_name})
+            data[name] = ((), float(getattr(ride, name)), {"long_name": long_name} if units is None
+                          else {"units": units, "long_name": long_name})
+        data["vdv"][2].update(_non_udunits("m s-1.75", "(m4 s-7)^(1/4), the fourth root of the integral of a_w^4 dt"))
         data["a_w"][2]["comfort"] = ", ".join(ride.comfort)
     if field is not None:
         frame_time, grid_x, grid_y, velocity = field
@@ -483,8 +569,10 @@ def sweep_dataset(points, distances):
     variables = {name: (dims, data[name], {"units": u, "long_name": ln}) for name, (u, ln) in SWEEP_SUMMARY.items()}
     variables["ppv"] = (dims + ("distance",), ppv, {"units": "m s-1", "long_name":
                         "wayside peak particle velocity over the passage at the receiver distance"})
-    coords = {d: (d, axes[d]) for d in dims}
-    coords["speed"] = ("speed", axes["speed"], {"units": "m s-1", "long_name": "vehicle speed"})
+    names = {"site": "site (base case) name", "vehicle": "vehicle name", "load": "load variant name"}
+    coords = {d: (d, axes[d], {"long_name": names[d]}) for d in dims if d in names}
+    coords["speed"] = ("speed", axes["speed"], {"units": "m s-1", "long_name": "vehicle speed",
+                                                "standard_name": "platform_speed_wrt_ground"})
     coords["distance"] = ("distance", np.asarray(distances, float), {"units": "m", "long_name": "receiver distance from the path"})
     return xr.Dataset(variables, coords=coords, attrs={"title": "vsoil sweep", "source": f"vsoil {vsoil.__version__}",
-                                                      "points": len(points)})
+                                                      "Conventions": CONVENTIONS, "points": len(points)})
