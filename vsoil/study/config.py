@@ -684,6 +684,7 @@ def _resolve_raw_inputs(study, prefix, base):
 
     See :mod:`vsoil.site`; errors name the file, the key and the reason.
     """
+    from ..io.readers import data_file_problem
     from .site import resolve_case
 
     if not isinstance(study.get("cases"), dict):
@@ -713,8 +714,9 @@ def _resolve_raw_inputs(study, prefix, base):
                 raise ConfigError(f"{where}: give either c_p/c_s or seismic_survey, not both")
             if block == "roughness.profile" and any(k in case[parent] for k in ("c_sp", "n")):
                 raise ConfigError(f"{where}: give either c_sp/n or profile, not both")
-            if not (base / spec["file"]).is_file():
-                raise ConfigError(f"{where}.file: {spec['file']!r} not found in {base}")
+            problem = data_file_problem(base / spec["file"])  # not found, a directory, a device
+            if problem is not None:
+                raise ConfigError(f"{where}.file: {spec['file']!r} {problem} (in {base})")
             case[parent][key] = {**defaults, **spec}
         if found:
             try:
@@ -726,7 +728,7 @@ def _resolve_raw_inputs(study, prefix, base):
 
 def _check_data_files(case, where, prefix, base):
     """Read every data file a case names, so malformed data fails before any job runs."""
-    from ..io.readers import read_geophone_csv, read_oedometer_csv
+    from ..io.readers import data_file_problem, read_geophone_csv, read_oedometer_csv
     from ..rheology import validate_oedometer_curves
 
     for test, spec in case.get("rheology_tests", {}).items():
@@ -734,8 +736,9 @@ def _check_data_files(case, where, prefix, base):
             continue
         key = f"{prefix}{where}.rheology_tests.{test}.file"
         path = base / spec["file"]
-        if not path.is_file():
-            raise ConfigError(f"{key}: {spec['file']!r} not found in {base}")
+        problem = data_file_problem(path)  # not found, a directory, a device
+        if problem is not None:
+            raise ConfigError(f"{key}: {spec['file']!r} {problem} (in {base})")
         try:
             if test == "seismic":
                 read_geophone_csv(path)
