@@ -20,8 +20,6 @@ import xarray as xr
 
 import vsoil
 
-from ..rheology import EULER_SCHEMES
-
 # name -> (units, long_name, equation)
 LINEAR_VARIABLES = {
     "delta_f": ("Hz", "band width represented by each frequency point", "23"),
@@ -252,6 +250,8 @@ def rheology_dataset(result, case):
     parameter set simulated by the ODE solver (Fig. A3); ``euler_strain`` holds the
     strain at the end of the Fig. A3 window for each scheme and time step.
     """
+    from ..rheology import EULER_SCHEMES  # scipy: only the rheology stage needs it
+
     r = result
     data, coords = {}, {}
 

@@ -7,13 +7,11 @@ axes cannot show signed real parts (see ``docs/ERRATA.md``).
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
+from matplotlib.figure import Figure  # no pyplot: figures are drawn and saved without a GUI backend
 
 FREQ_LIM = (0.1, 1000.0)
 
@@ -31,7 +29,8 @@ def displacements(ds, *, title="", ylim=(1e-10, 1.0)):
 
     Band amplitudes |X| [m] for the grid's band widths Delta f (eq 23).
     """
-    fig, ax = plt.subplots(figsize=(7.0, 5.0), layout="constrained")
+    fig = Figure(figsize=(7.0, 5.0), layout="constrained")
+    ax = fig.subplots()
     f = ds["frequency"].values
     curves = [
         ("z", "compaction (passage) $z$", "C3", "-"),
@@ -58,7 +57,8 @@ def stiffness(datasets, *, title="", ylim=(1e3, 1e9)):
 
     ``datasets`` is a list of ``(label, dataset)``.
     """
-    fig, ax = plt.subplots(figsize=(7.0, 5.0), layout="constrained")
+    fig = Figure(figsize=(7.0, 5.0), layout="constrained")
+    ax = fig.subplots()
     styles = ["-", "--", "-.", ":"]
     for i, (label, ds) in enumerate(datasets):
         f = ds["frequency"].values
@@ -82,5 +82,7 @@ def save(fig, path):
     path.parent.mkdir(parents=True, exist_ok=True)
     meta = {"Software": None} if path.suffix == ".png" else {"CreationDate": None, "Producer": None}
     fig.savefig(path, dpi=120, metadata=meta)
-    plt.close(fig)
+    pyplot = sys.modules.get("matplotlib.pyplot")
+    if pyplot is not None:  # a figure made with pyplot is also registered there
+        pyplot.close(fig)
     return path

@@ -6,11 +6,9 @@ amplitudes are plotted (eq 23, the grid's own Delta f); see ``docs/nonlinear.md`
 
 from __future__ import annotations
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
+from matplotlib import colormaps
+from matplotlib.figure import Figure  # no pyplot: figures are drawn and saved without a GUI backend
 
 FREQ_LIM = (0.1, 1000.0)
 FIG12_YLIM = (1e-15, 1e1)
@@ -40,7 +38,8 @@ def fig12(linear_ds, nonlinear_ds, *, vehicle="Y_sprung", title=""):
     """
     if vehicle not in _VEHICLE_LABELS:
         raise ValueError(f"vehicle must be one of {tuple(_VEHICLE_LABELS)}, got {vehicle!r}")
-    fig, ax = plt.subplots(figsize=(7.0, 5.0), layout="constrained")
+    fig = Figure(figsize=(7.0, 5.0), layout="constrained")
+    ax = fig.subplots()
     vlabel = _VEHICLE_LABELS[vehicle]
     curves = [  # linear drawn wide underneath, so coinciding curves stay visible
         (linear_ds, "Y_soil", "0.65", "-", 3.0, "linear soil vibration $Y_{soil}$"),
@@ -99,9 +98,10 @@ def fig_bin_width(study_results, *, title=""):
     """
     r = study_results
     n = np.asarray(r["points"])
-    fig, axes = plt.subplots(2, 2, figsize=(10.0, 7.5), layout="constrained")
+    fig = Figure(figsize=(10.0, 7.5), layout="constrained")
+    axes = fig.subplots(2, 2)
     ax = axes[0, 0]
-    cmap = plt.get_cmap("viridis")
+    cmap = colormaps["viridis"]
     for i, (f, ratio, _) in enumerate(r["per_bin"]["curves"]):
         ax.plot(f, ratio, color=cmap(i / max(1, n.size - 1)), lw=1.0, label=f"per_bin, {n[i]} pts")
     f, ratio, _ = r["statistical"]["curves"][-1]

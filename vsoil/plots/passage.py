@@ -4,11 +4,11 @@ from __future__ import annotations
 
 from matplotlib.figure import Figure
 
-from ..assessment import wk_filter
-
 
 def passage_overview(ds, *, title=""):
     """Rut depth along the path, sinkage and contact force in time, raw and Wk-weighted sprung acceleration."""
+    from ..assessment import wk_filter  # scipy.signal: not for no_renderer's placeholder
+
     fig = Figure(figsize=(9.0, 6.5), layout="constrained")
     axs = fig.subplots(2, 2)
     t = ds["time"].values
