@@ -1,12 +1,16 @@
 # vsoil workflow: characterization -> linear solve -> figures -> claims -> report.
 #   snakemake -j2                                   # the paper study (config/config.yaml)
 #   snakemake -j2 --configfile config/sites/x.yaml  # a site study (replaces the paper config)
+#   snakemake -j2 --configfile .test/config/config.yaml   # the small test study (CI, lint)
 from snakemake.utils import min_version
 
 min_version("8.20")
 
 
 include: "workflow/rules/common.smk"
+
+
+report: "workflow/report/workflow.rst"
 
 
 rule all:

@@ -2,13 +2,19 @@
 # `configfile:` directive would be deep-merged under a site config and leak the
 # paper's cases into it), then validate it with vsoil's JSON schema and physics
 # checks before any job is scheduled.
+#
+# Every snakemake call parses this file (a no-op run, --lint, --report, a cluster job), so
+# it keeps two caches under .snakemake/vsoil/ of the working directory: the import graph of
+# the workflow scripts (for `code()`) and the validated study. Each entry is keyed by the
+# size and mtime of every file it was derived from (config files, the data files they
+# name, the vsoil modules that validate them), so an edit invalidates it; an invalid config
+# is never cached and fails, naming the key, on every run.
 import functools
+import hashlib
 import json
+import os
 import sys
 from pathlib import Path
-
-from vsoil.study.config import ConfigError, load_yaml, validate_study
-from vsoil.study.sweep import expand_sweep
 
 DEFAULT_CONFIG = "config/config.yaml"
 
@@ -20,6 +26,123 @@ CONFIG_SOURCE = ", ".join(CONFIG_FILES)
 # data files named in a config (soil tests) are relative to the directory of that config
 CONFIG_DIR = str(Path(CONFIG_FILES[-1]).resolve().parent)
 
+ROOT_DIR = Path(workflow.basedir)
+SCRIPTS_DIR = ROOT_DIR / "workflow" / "scripts"
+CACHE_DIR = Path(".snakemake") / "vsoil"
+# for workflow/envs/vsoil.post-deploy.sh (--use-conda): the repository to pip-install vsoil from
+os.environ.setdefault("VSOIL_ROOT", str(ROOT_DIR))
+
+
+def _stamp(path):
+    """(size, mtime_ns) of a file, or None if it is missing: the cache keys."""
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return [st.st_size, st.st_mtime_ns]
+
+
+def _read_cache(name):
+    try:
+        return json.loads((CACHE_DIR / name).read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def _write_cache(name, data):
+    """Write atomically (another snakemake may read it); a read-only tree just goes uncached.
+    Keys keep their order: the order of the cases is the order of the jobs' parameters."""
+    try:
+        CACHE_DIR.mkdir(parents=True, exist_ok=True)
+        tmp = CACHE_DIR / f".{name}.{os.getpid()}.tmp"
+        tmp.write_text(json.dumps(data))
+        os.replace(tmp, CACHE_DIR / name)
+    except (OSError, TypeError, ValueError):
+        pass
+
+
+# --- code inputs: the vsoil modules a script runs, from its import graph ---------------------
+
+_IMPORTS_CACHE = "imports.json"
+_imports = _read_cache(_IMPORTS_CACHE) or {}
+_imports_dirty = False
+
+
+def _module_file(name):
+    """The source file of the vsoil module ``name`` (dotted), or None if it is not one."""
+    base = ROOT_DIR.joinpath(*name.split("."))
+    for path in (base.with_suffix(".py"), base / "__init__.py"):
+        if path.is_file():
+            return path
+    return None
+
+
+def _parse_imports(path, package):
+    """Dotted names of the vsoil modules imported anywhere in ``path`` (lazy imports included)."""
+    import ast
+
+    names = set()
+    todo = list(ast.parse(path.read_text(), str(path)).body)
+    while todo:  # imports are statements: walk statement bodies only, not expressions
+        node = todo.pop()
+        if isinstance(node, ast.Import):
+            names.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                parts = package.split(".")
+                base = ".".join(parts[: len(parts) - node.level + 1])
+                mod = f"{base}.{node.module}" if node.module else base
+            else:
+                mod = node.module
+            names.add(mod)
+            names.update(f"{mod}.{a.name}" for a in node.names)
+        else:
+            for field in ("body", "orelse", "finalbody", "handlers", "cases"):
+                todo.extend(getattr(node, field, None) or ())
+    return sorted(n for n in names if n == "vsoil" or n.startswith("vsoil."))
+
+
+@functools.cache
+def _imported_modules(path, package):
+    """:func:`_parse_imports`, cached across runs by the file's size and mtime."""
+    global _imports_dirty
+    key, stamp = f"{path}|{package}", _stamp(path)
+    entry = _imports.get(key)
+    if entry is None or entry[0] != stamp:
+        entry = _imports[key] = [stamp, _parse_imports(path, package)]
+        _imports_dirty = True
+    return entry[1]
+
+
+@functools.cache
+def _import_closure(path, package=""):
+    """The vsoil source files ``path`` runs: its imports, followed through vsoil."""
+    seen, todo = set(), [(Path(path), package)]
+    while todo:
+        path, package = todo.pop()
+        for name in _imported_modules(path, package):
+            file = _module_file(name)
+            if file is None or file in seen:
+                continue
+            seen.add(file)
+            pkg = name if file.name == "__init__.py" else name.rpartition(".")[0]
+            todo.append((file, pkg))
+    return tuple(sorted(str(p) for p in seen))
+
+
+def code(script):
+    """The vsoil source files a workflow script runs (its import graph, followed through vsoil),
+    as rule inputs, so that editing a module reruns exactly the rules that use it."""
+    return list(_import_closure(SCRIPTS_DIR / script))
+
+
+def _save_imports():
+    if _imports_dirty:
+        _write_cache(_IMPORTS_CACHE, _imports)
+
+
+# --- the validated study ----------------------------------------------------------------------
+
 
 def _merge(base, extra):
     for key, value in extra.items():
@@ -30,18 +153,90 @@ def _merge(base, extra):
     return base
 
 
-try:
-    _raw = {}
-    for _path in CONFIG_FILES:
-        _merge(_raw, load_yaml(_path))
-    STUDY = validate_study(_raw, source=CONFIG_SOURCE, base=CONFIG_DIR)
-except ConfigError as exc:
-    sys.stderr.write(f"vsoil: invalid configuration\n{exc}\n")
-    sys.exit(1)
+def _data_files(node):
+    """Every ``file:`` a raw config names (soil tests, geophone surveys, profiles)."""
+    if isinstance(node, dict):
+        for key, value in node.items():
+            if key == "file" and isinstance(value, str):
+                yield value
+            else:
+                yield from _data_files(value)
+    elif isinstance(node, list):
+        for value in node:
+            yield from _data_files(value)
+
+
+_VALIDATION_CODE = ROOT_DIR / "vsoil" / "study" / "config.py"
+_SCHEMA = ROOT_DIR / "vsoil" / "study" / "schemas" / "config.schema.yaml"
+_STUDY_CACHE = "study.json"
+
+
+def _study_key(texts, raw):
+    """What validation depends on: the config texts, the data files, vsoil's validation code
+    (config.py and everything it imports, lazily too) and the libraries it runs."""
+    import importlib.util
+
+    files = [str(_VALIDATION_CODE), str(_SCHEMA), *_import_closure(_VALIDATION_CODE, "vsoil.study")]
+    files += [str(Path(CONFIG_DIR) / f) for f in sorted(set(_data_files(raw)))]
+    libs = {}
+    for lib in ("numpy", "scipy", "yaml", "jsonschema"):
+        spec = importlib.util.find_spec(lib)
+        libs[lib] = _stamp(spec.origin) if spec and spec.origin else None
+    key = {"configs": list(zip(CONFIG_FILES, texts)), "source": CONFIG_SOURCE, "base": CONFIG_DIR,
+           "files": {f: _stamp(f) for f in files}, "libs": libs, "python": sys.version}
+    return hashlib.sha256(json.dumps(key, sort_keys=True).encode()).hexdigest()
+
+
+def _load_study():
+    """(raw merged config, validated study, sweep points), from the cache when nothing changed."""
+    try:
+        texts = [Path(p).read_text() for p in CONFIG_FILES]
+    except OSError:
+        texts = None  # load_yaml names the unreadable file below
+    if texts is not None:
+        cached = _read_cache(_STUDY_CACHE)
+        if cached and "raw" in cached and cached.get("key") == _study_key(texts, cached["raw"]):
+            return cached["raw"], cached["study"], {k: tuple(v) for k, v in cached["sweep"].items()}
+    from vsoil.study.config import ConfigError, load_yaml, validate_study
+
+    try:
+        raw = {}
+        for path in CONFIG_FILES:
+            _merge(raw, load_yaml(path))
+        study = validate_study(raw, source=CONFIG_SOURCE, base=CONFIG_DIR)
+        sweep = {}
+        if study.get("sweep"):
+            from vsoil.study.sweep import expand_sweep
+
+            sweep = expand_sweep(study)
+    except ConfigError as exc:
+        sys.stderr.write(f"vsoil: invalid configuration\n{exc}\n")
+        sys.exit(1)
+    if texts is not None:
+        data = {"raw": raw, "study": study, "sweep": {k: list(v) for k, v in sweep.items()}}
+        if _plain_json(data):  # a cache hit must give exactly these objects back
+            _write_cache(_STUDY_CACHE, {"key": _study_key(texts, raw), **data})
+    return raw, study, sweep
+
+
+def _plain_json(obj):
+    """Whether ``obj`` comes back from JSON as an equal object of the same types."""
+    if isinstance(obj, dict):
+        return all(type(k) is str and _plain_json(v) for k, v in obj.items())
+    if type(obj) is list:
+        return all(_plain_json(v) for v in obj)
+    if type(obj) is float:
+        return obj == obj and abs(obj) != float("inf")
+    return obj is None or type(obj) in (str, int, bool)
+
+
+_raw, STUDY, SWEEP = _load_study()
 config.clear()
 config.update(_raw)
+for _script in sorted(SCRIPTS_DIR.glob("*.py")):
+    _import_closure(_script)
+_save_imports()
 
-SWEEP = expand_sweep(STUDY)
 NAME = STUDY["study"]
 CASES = STUDY["cases"]
 RESULTS = f"results/{NAME}"
@@ -59,62 +254,9 @@ def figure_specs():
     return specs
 
 
-ROOT_DIR = Path(workflow.basedir)
-SCRIPTS_DIR = ROOT_DIR / "workflow" / "scripts"
-
-
-def _module_file(name):
-    """The source file of the vsoil module ``name`` (dotted), or None if it is not one."""
-    base = ROOT_DIR.joinpath(*name.split("."))
-    for path in (base.with_suffix(".py"), base / "__init__.py"):
-        if path.is_file():
-            return path
-    return None
-
-
-def _imported_modules(path, package):
-    """Dotted names of the vsoil modules imported anywhere in ``path`` (lazy imports included)."""
-    import ast
-
-    names = set()
-    for node in ast.walk(ast.parse(path.read_text(), str(path))):
-        if isinstance(node, ast.Import):
-            names.update(a.name for a in node.names)
-        elif isinstance(node, ast.ImportFrom):
-            if node.level:
-                parts = package.split(".")
-                base = ".".join(parts[: len(parts) - node.level + 1])
-                mod = f"{base}.{node.module}" if node.module else base
-            else:
-                mod = node.module
-            names.add(mod)
-            names.update(f"{mod}.{a.name}" for a in node.names)
-    return {n for n in names if n == "vsoil" or n.startswith("vsoil.")}
-
-
-@functools.cache
-def code(script):
-    """The vsoil source files a workflow script runs (its import graph, followed through vsoil),
-    as rule inputs, so that editing a module reruns exactly the rules that use it."""
-    seen, todo = set(), [(SCRIPTS_DIR / script, "")]
-    while todo:
-        path, package = todo.pop()
-        for name in _imported_modules(path, package):
-            file = _module_file(name)
-            if file is None or file in seen:
-                continue
-            seen.add(file)
-            pkg = name if file.name == "__init__.py" else name.rpartition(".")[0]
-            todo.append((file, pkg))
-    return sorted(str(p) for p in seen)
-
-
-def figure_inputs(wildcards):
-    return expand(f"{RESULTS}/{{case}}/linear.nc", case=figure_specs()[wildcards.fig]["cases"])
-
-
-def figure_json(wildcards):
-    return json.dumps(figure_specs()[wildcards.fig], sort_keys=True)
+def figure_cases():
+    """The cases the figures draw, each once, in order of first use."""
+    return list(dict.fromkeys(case for spec in figure_specs().values() for case in spec["cases"]))
 
 
 def sweep_case_json(wildcards):
@@ -170,6 +312,9 @@ def rheology_output(wildcards):
 
 NONLINEAR_CASES = [c for c in CASES if "rheology" in CASES[c]]
 PASSAGE_CASES = [c for c in CASES if "passage" in CASES[c]]
+# (case, kind) of every rheology and wayside figure; one job draws each list
+RHEOLOGY_FIGURES = [(c, kind) for c in CASES if CASES[c].get("rheology_tests") for kind in rheology_kinds(c)]
+WAYSIDE_FIGURES = [(c, kind) for c in CASES for kind in ("map", "attenuation")]
 
 
 def claims_wayside_input(wildcards):
@@ -204,7 +349,4 @@ def all_outputs():
 
 wildcard_constraints:
     case="|".join(CASES) if CASES else "__none__",
-    fig="|".join(figure_specs()) or "__none__",
-    kind="fig_a3|proctor_convergence|oedometer_fit|seismic_fit",
-    wkind="map|attenuation",
     point="[A-Za-z0-9_.-]+",

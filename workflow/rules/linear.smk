@@ -10,6 +10,8 @@ rule characterize:
         case=case_json,
     log:
         f"logs/{NAME}/{{case}}/characterize.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/characterize.py"
 
@@ -24,5 +26,7 @@ rule linear:
         case=case_json,
     log:
         f"logs/{NAME}/{{case}}/linear.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/linear.py"

@@ -12,6 +12,8 @@ rule nonlinear:
         case=case_json,
     log:
         f"logs/{NAME}/{{case}}/nonlinear.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/nonlinear.py"
 
@@ -26,6 +28,8 @@ rule fig12:
                subcategory="{case}"),
     log:
         f"logs/{NAME}/{{case}}/fig12.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/fig12.py"
 
@@ -43,5 +47,7 @@ rule bin_width:
         case=case_json,
     log:
         f"logs/{NAME}/{{case}}/bin_width.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/bin_width.py"

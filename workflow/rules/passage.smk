@@ -2,31 +2,42 @@
 
 
 rule passage:
+    # run_passage needs only the validated case (its `rheology` block, not the fitted
+    # rheology.nc), so the passage, the longest job, starts at once and goes first.
     input:
-        linear=f"{RESULTS}/{{case}}/linear.nc",
-        rheology=rheology_output,
         code=code("passage.py"),
     output:
         f"{RESULTS}/{{case}}/passage.nc",
     params:
         case=case_json,
+    priority: 10
     log:
         f"logs/{NAME}/{{case}}/passage.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/passage.py"
 
 
-rule passage_figure:
-    input:
-        data=f"{RESULTS}/{{case}}/passage.nc",
-        code=code("passage_figure.py"),
-    output:
-        report(f"{REPORTS}/{{case}}/passage.png", caption="../report/passage.rst",
-               category="Time-domain passage", subcategory="{case}"),
-    log:
-        f"logs/{NAME}/{{case}}/passage_figure.log",
-    script:
-        "../scripts/passage_figure.py"
+# One job draws the passage figure of every case: a figure takes a fraction of a second, a
+# job's interpreter and imports a few seconds.
+if PASSAGE_CASES:
+
+    rule passage_figure:
+        input:
+            data=expand(f"{RESULTS}/{{case}}/passage.nc", case=PASSAGE_CASES),
+            code=code("passage_figure.py"),
+        output:
+            [report(f"{REPORTS}/{case}/passage.png", caption="../report/passage.rst",
+                    category="Time-domain passage", subcategory=case) for case in PASSAGE_CASES],
+        params:
+            cases=PASSAGE_CASES,
+        log:
+            f"logs/{NAME}/passage_figure.log",
+        conda:
+            "../envs/vsoil.yaml"
+        script:
+            "../scripts/passage_figure.py"
 
 
 rule recording:
@@ -37,6 +48,8 @@ rule recording:
         f"{RESULTS}/{{case}}/passage.rrd",
     log:
         f"logs/{NAME}/{{case}}/recording.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/recording.py"
 
@@ -50,5 +63,7 @@ rule screenshot:
                category="Time-domain passage", subcategory="{case}"),
     log:
         f"logs/{NAME}/{{case}}/screenshot.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/screenshot.py"

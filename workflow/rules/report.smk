@@ -1,21 +1,30 @@
 # Figures, the claims table and report captions.
 
 
+# One job draws every figure of the study's `figures:` (paper Figs 4-8; two per case in a site
+# study): a figure takes a fraction of a second, a job's interpreter and imports a few seconds.
 rule figure:
     input:
-        data=figure_inputs,
+        data=expand(f"{RESULTS}/{{case}}/linear.nc", case=figure_cases()),
         code=code("figure.py"),
     output:
-        report(
-            f"{REPORTS}/{{fig}}.png",
-            caption="../report/figure.rst",
-            category="Figures",
-            labels={"figure": "{fig}"},
-        ),
+        [
+            report(
+                f"{REPORTS}/{fig}.png",
+                caption=f"../report/figure_{spec['kind']}.rst",
+                category="Figures",
+                labels={"figure": fig},
+            )
+            for fig, spec in figure_specs().items()
+        ],
     params:
-        spec=figure_json,
+        figures=list(figure_specs()),
+        specs=json.dumps(figure_specs(), sort_keys=True),
+        cases=figure_cases(),
     log:
-        f"logs/{NAME}/figures/{{fig}}.log",
+        f"logs/{NAME}/figures.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/figure.py"
 
@@ -35,6 +44,8 @@ rule claims:
         cases=json.dumps(CASES, sort_keys=True),
     log:
         f"logs/{NAME}/claims.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/claims.py"
 
@@ -51,5 +62,7 @@ rule provenance:
         sources=CONFIG_SOURCE,
     log:
         f"logs/{NAME}/provenance.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/provenance.py"

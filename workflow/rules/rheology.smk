@@ -13,22 +13,35 @@ rule rheology:
         base=CONFIG_DIR,
     log:
         f"logs/{NAME}/{{case}}/rheology.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/rheology.py"
 
 
-rule rheology_figure:
-    input:
-        data=f"{RESULTS}/{{case}}/rheology.nc",
-        code=code("rheology_figure.py"),
-    output:
-        report(
-            f"{REPORTS}/{{case}}/rheology_{{kind}}.png",
-            caption="../report/rheology.rst",
-            category="Rheology (App. A-C)",
-            subcategory="{case}",
-        ),
-    log:
-        f"logs/{NAME}/{{case}}/rheology_{{kind}}.log",
-    script:
-        "../scripts/rheology_figure.py"
+# One job draws every rheology figure of the study (Fig. A3, Euler convergence, the fits):
+# a figure takes a fraction of a second, a job's interpreter and imports a few seconds.
+if RHEOLOGY_FIGURES:
+
+    rule rheology_figure:
+        input:
+            data=sorted({f"{RESULTS}/{case}/rheology.nc" for case, _ in RHEOLOGY_FIGURES}),
+            code=code("rheology_figure.py"),
+        output:
+            [
+                report(
+                    f"{REPORTS}/{case}/rheology_{kind}.png",
+                    caption=f"../report/rheology_{kind}.rst",
+                    category="Rheology (App. A-C)",
+                    subcategory=case,
+                )
+                for case, kind in RHEOLOGY_FIGURES
+            ],
+        params:
+            figures=RHEOLOGY_FIGURES,
+        log:
+            f"logs/{NAME}/rheology_figure.log",
+        conda:
+            "../envs/vsoil.yaml"
+        script:
+            "../scripts/rheology_figure.py"

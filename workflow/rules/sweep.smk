@@ -12,6 +12,8 @@ rule sweep_point:
         distances=STUDY.get("sweep", {}).get("distances", []),
     log:
         f"logs/{NAME}/sweep/{{point}}.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/sweep_point.py"
 
@@ -26,6 +28,8 @@ rule sweep_gather:
         distances=STUDY.get("sweep", {}).get("distances", []),
     log:
         f"logs/{NAME}/sweep_gather.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/sweep_gather.py"
 
@@ -38,5 +42,7 @@ rule sweep_figure:
         report(f"{REPORTS}/sweep.png", caption="../report/sweep.rst", category="Sweep"),
     log:
         f"logs/{NAME}/sweep_figure.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/sweep_figure.py"

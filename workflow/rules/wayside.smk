@@ -11,18 +11,33 @@ rule wayside:
         case=case_json,
     log:
         f"logs/{NAME}/{{case}}/wayside.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/wayside.py"
 
 
+# One job draws the wayside figures (PPV map, attenuation) of every case: a figure takes a
+# fraction of a second, a job's interpreter and imports a few seconds.
 rule wayside_figure:
     input:
-        data=f"{RESULTS}/{{case}}/wayside.nc",
+        data=expand(f"{RESULTS}/{{case}}/wayside.nc", case=CASES),
         code=code("wayside_figure.py"),
     output:
-        report(f"{REPORTS}/{{case}}/wayside_{{wkind}}.png", caption="../report/wayside.rst",
-               category="Wayside vibration (Section 4)", subcategory="{case}"),
+        [
+            report(
+                f"{REPORTS}/{case}/wayside_{kind}.png",
+                caption=f"../report/wayside_{kind}.rst",
+                category="Wayside vibration (Section 4)",
+                subcategory=case,
+            )
+            for case, kind in WAYSIDE_FIGURES
+        ],
+    params:
+        figures=WAYSIDE_FIGURES,
     log:
-        f"logs/{NAME}/{{case}}/wayside_{{wkind}}.log",
+        f"logs/{NAME}/wayside_figure.log",
+    conda:
+        "../envs/vsoil.yaml"
     script:
         "../scripts/wayside_figure.py"

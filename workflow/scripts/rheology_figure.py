@@ -1,4 +1,4 @@
-"""One rheology figure (Fig. A3, Euler convergence, oedometer fit or seismic fit)."""
+"""The rheology figures of every case (Fig. A3, Euler convergence, oedometer fit, seismic fit), one job for all."""
 
 import logging
 
@@ -7,6 +7,10 @@ from vsoil.plots.linear import save
 from vsoil.plots.rheology import figures_from_dataset
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
-figures = figures_from_dataset(read_netcdf(snakemake.input.data))
-save(figures[snakemake.wildcards.kind], snakemake.output[0])
-logging.info("wrote %s", snakemake.output[0])
+paths = {path.split("/")[-2]: path for path in snakemake.input.data}  # results/<study>/<case>/rheology.nc
+figures = {}
+for (case, kind), out in zip(snakemake.params.figures, snakemake.output):
+    if case not in figures:
+        figures[case] = figures_from_dataset(read_netcdf(paths[case]))
+    save(figures[case][kind], out)
+    logging.info("wrote %s", out)
