@@ -8,9 +8,10 @@
 * the HTML report (``snakemake --report``) names every figure and renders to a non-blank
   page in headless Chromium.
 
-The study has a quarter-car case on the soft clay with a Keedwell rheology (so the
-non-linear stage runs) and a short time-domain passage (12 m at 5.56 m/s = 2.16 s, the
-ISO 2631-1 minimum is 2 s), and a rigid-wheel case; 4000 frequency points each.
+The study is the workflow's test config, ``.test/config/config.yaml``: a quarter-car case on
+the soft clay with a Keedwell rheology (so the non-linear stage runs) and a short time-domain
+passage (12 m at 5.56 m/s = 2.16 s, the ISO 2631-1 minimum is 2 s), and a rigid-wheel case;
+4000 frequency points each.
 
 The headless rerun screenshot (rule ``screenshot``) is pointed at a missing viewer via
 ``VSOIL_RERUN_VIEWER`` so it writes its documented placeholder figure at once. Otherwise,
@@ -35,47 +36,19 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 
 from tests.conftest import ROOT
+from vsoil.study.config import load_yaml  # reads 8.0e5 as a number, as the workflow does
 
 SNAKEMAKE = shutil.which("snakemake") or (
     str(Path(sys.executable).with_name("snakemake")) if Path(sys.executable).with_name("snakemake").is_file() else None
 )
 pytestmark = pytest.mark.skipif(SNAKEMAKE is None, reason="snakemake not installed (not on PATH nor next to python)")
 
-STUDY_NAME = "robust"
-_QUARTER_CAR = {"model": "quarter_car", "sprung_mass": 3600, "unsprung_mass": 400, "tire_stiffness": 8.0e5,
-                "tire_loss_factor": 0.1, "suspension_frequency": 1.5, "suspension_damping_ratio": 0.15}
-STUDY = {
-    "study": STUDY_NAME,
-    "cases": {
-        "clay": {
-            "soil": {"water_content": 25, "dry_unit_weight": 10, "max_dry_unit_weight": 17,
-                     "c_p": 300, "c_s": 60},
-            "vehicle": dict(_QUARTER_CAR),
-            "speed": 5.56, "contact_radius": 0.178,
-            "roughness": {"c_sp": 3.0e-4, "n": 1.6},
-            "frequency": {"min": 0.1, "max": 200.0, "points": 4000},
-            "rheology": {"a": 1.716e-5, "B": 1.716e-5, "m": 0.5},
-            "passage": {"length": 12.0, "dx": 0.02, "seed": 2008},
-        },
-        "wheel": {
-            "soil": {"water_content": 15, "dry_unit_weight": 15, "max_dry_unit_weight": 17,
-                     "c_p": 400, "c_s": 163},
-            "vehicle": {"model": "rigid_wheel", "unsprung_mass": 400},
-            "speed": 3.0, "contact_radius": 0.1,
-            "roughness": {"c_sp": 3.0e-4, "n": 1.6, "contact_filter": "none"},
-            "frequency": {"min": 0.1, "max": 200.0, "points": 4000},
-        },
-    },
-    # two figures instead of the default two per case: fewer jobs, one of them on both cases
-    "figures": {
-        "clay_displacements": {"kind": "displacements", "cases": ["clay"], "title": "clay"},
-        "stiffness": {"kind": "stiffness", "cases": ["clay", "wheel"], "title": "clay and rigid wheel"},
-    },
-}
-
+#: The study: the workflow's test config (snakemake-workflow-catalog convention), run in place.
+TEST_CONFIG = ROOT / ".test" / "config" / "config.yaml"
+STUDY = load_yaml(TEST_CONFIG)
+STUDY_NAME = STUDY["study"]
 RESULTS = f"results/{STUDY_NAME}"
 REPORTS = f"reports/{STUDY_NAME}"
 # the outputs the workflow promises for this study (workflow/rules/common.smk: all_outputs)
@@ -110,7 +83,7 @@ def _env():
 
 def _cmd(workdir, *extra):
     return [SNAKEMAKE, "--snakefile", str(ROOT / "Snakefile"), "--directory", str(workdir),
-            "--configfile", str(workdir / "study.yaml"), *extra]
+            "--configfile", str(TEST_CONFIG), *extra]
 
 
 def _run(cmd, timeout=RUN_TIMEOUT, **kw):
@@ -156,9 +129,7 @@ def _group_alive(pgid):
 
 
 def _workdir(tmp_path_factory, name):
-    d = tmp_path_factory.mktemp(name)
-    (d / "study.yaml").write_text(yaml.safe_dump(STUDY, sort_keys=False))
-    return d
+    return tmp_path_factory.mktemp(name)
 
 
 def _clean_run(tmp_path_factory, name):
