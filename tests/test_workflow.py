@@ -1,11 +1,16 @@
 """The Snakemake workflow on a small study in a temporary directory.
 
 Checks: every output is produced, a second run has nothing to do, and a bad
-config fails before any job with the key and the reason.
+config fails before any job with the key and the reason; the rules' code inputs are the
+vsoil modules their scripts import, and `snakemake --lint` has nothing to say about the
+test config (``.test/config/config.yaml``).
 """
 
+import json
 import shutil
 import subprocess
+import sys
+from pathlib import Path
 
 import pytest
 import yaml
@@ -16,7 +21,17 @@ pytestmark = pytest.mark.skipif(shutil.which("snakemake") is None, reason="snake
 
 SMALL = {
     "study": "small",
+    # not in alphabetical order: a second parse (validated study from the cache) must keep it,
+    # or every job that takes the case list as a parameter reruns
     "cases": {
+        "wheel": {
+            "soil": {"water_content": 15, "dry_unit_weight": 15, "max_dry_unit_weight": 17,
+                     "c_p": 400, "c_s": 163},
+            "vehicle": {"model": "rigid_wheel", "unsprung_mass": 400},
+            "speed": 3.0, "contact_radius": 0.1,
+            "roughness": {"c_sp": 3e-4, "n": 1.6, "contact_filter": "none"},
+            "frequency": {"min": 0.1, "max": 200.0, "points": 200},
+        },
         "clay": {
             "soil": {"water_content": 25, "dry_unit_weight": 10, "max_dry_unit_weight": 17,
                      "c_p": 300, "c_s": 60},
@@ -25,14 +40,6 @@ SMALL = {
                         "suspension_frequency": 1.5, "suspension_damping_ratio": 0.15},
             "speed": 5.56, "contact_radius": 0.178,
             "roughness": {"c_sp": 3e-4, "n": 1.6},
-            "frequency": {"min": 0.1, "max": 200.0, "points": 200},
-        },
-        "wheel": {
-            "soil": {"water_content": 15, "dry_unit_weight": 15, "max_dry_unit_weight": 17,
-                     "c_p": 400, "c_s": 163},
-            "vehicle": {"model": "rigid_wheel", "unsprung_mass": 400},
-            "speed": 3.0, "contact_radius": 0.1,
-            "roughness": {"c_sp": 3e-4, "n": 1.6, "contact_filter": "none"},
             "frequency": {"min": 0.1, "max": 200.0, "points": 200},
         },
     },
@@ -48,7 +55,7 @@ def _snakemake(workdir, configfile, *extra):
 def test_workflow_small_study_runs_then_has_nothing_to_do(tmp_path):
     cfg = tmp_path / "small.yaml"
     # written as an engineer would: 8.0e5, which plain YAML 1.1 reads as a string
-    cfg.write_text(yaml.safe_dump(SMALL).replace("800000.0", "8.0e5"))
+    cfg.write_text(yaml.safe_dump(SMALL, sort_keys=False).replace("800000.0", "8.0e5"))
     assert "8.0e5" in cfg.read_text()
     run = _snakemake(tmp_path, cfg)
     assert run.returncode == 0, run.stderr[-3000:]
@@ -77,3 +84,66 @@ def test_workflow_rejects_bad_config_before_any_job(tmp_path):
     assert "cases.clay.vehicle.sprung_mass" in run.stderr and "minimum" in run.stderr
     assert "bad.yaml" in run.stderr
     assert not (tmp_path / "results").exists()
+
+
+# ---------------------------------------------------------------------------------------
+# the rules' code inputs and the linter (a parse of the workflow, no job)
+# ---------------------------------------------------------------------------------------
+
+TEST_CONFIG = ROOT / ".test" / "config" / "config.yaml"
+
+# Parses the workflow with Snakemake's API in a fresh interpreter (the parse runs common.smk,
+# which exits on a bad config) and prints every rule's `code` inputs as JSON.
+_CODE_INPUTS = """
+import json, sys
+from pathlib import Path
+from snakemake.api import SnakemakeApi
+from snakemake.settings.enums import Quietness
+from snakemake.settings.types import ConfigSettings, OutputSettings, ResourceSettings
+
+root, config, workdir = map(Path, sys.argv[1:4])
+with SnakemakeApi(OutputSettings(quiet={Quietness.ALL})) as api:
+    workflow = api.workflow(resource_settings=ResourceSettings(), snakefile=root / "Snakefile",
+                            config_settings=ConfigSettings(configfiles=[config]), workdir=workdir)._workflow
+    code = {rule.name: sorted(rule.input.get("code", [])) for rule in workflow.rules}
+print("CODE-INPUTS " + json.dumps(code))
+"""
+
+
+@pytest.fixture(scope="module")
+def code_inputs(tmp_path_factory):
+    """{rule: [vsoil source files]} as the rules of the parsed workflow have them (test config)."""
+    work = tmp_path_factory.mktemp("code_inputs")
+    run = subprocess.run([sys.executable, "-c", _CODE_INPUTS, str(ROOT), str(TEST_CONFIG), str(work)],
+                         capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr[-3000:]
+    line = next(line for line in run.stdout.splitlines() if line.startswith("CODE-INPUTS "))
+    return {rule: {Path(p).relative_to(ROOT).as_posix() for p in files}
+            for rule, files in json.loads(line.split(" ", 1)[1]).items()}
+
+
+def test_code_inputs_follow_each_scripts_imports(code_inputs):
+    # workflow/scripts/linear.py -> vsoil.study.stages -> vsoil.linear -> vsoil.halfspace ...
+    assert {"vsoil/linear.py", "vsoil/halfspace.py", "vsoil/soil.py", "vsoil/vehicle.py", "vsoil/roughness.py",
+            "vsoil/study/stages.py", "vsoil/study/config.py", "vsoil/io/datasets.py"} <= code_inputs["linear"]
+    assert "vsoil/timedomain.py" in code_inputs["passage"]
+    assert "vsoil/nonlinear.py" in code_inputs["nonlinear"]
+    assert "vsoil/plots/nonlinear.py" in code_inputs["fig12"]
+    assert "vsoil/nonlinear.py" not in code_inputs["fig12"]  # it plots nonlinear.nc, it does not solve
+    # the figures draw from linear.nc: no solver and no other stage's plots are their inputs
+    figure = code_inputs["figure"]
+    assert {"vsoil/plots/linear.py", "vsoil/io/datasets.py"} <= figure
+    assert not {"vsoil/nonlinear.py", "vsoil/linear.py", "vsoil/timedomain.py", "vsoil/plots/wayside.py",
+                "vsoil/study/stages.py"} & figure
+    assert "vsoil/plots/wayside.py" in code_inputs["wayside_figure"]
+    assert "vsoil/nonlinear.py" not in code_inputs["wayside_figure"]
+    # every rule that runs vsoil tracks its code (provenance only reads package metadata)
+    for rule, files in code_inputs.items():
+        assert rule in ("all", "provenance") or files, f"rule {rule} has no code inputs"
+        assert all((ROOT / f).is_file() and f.startswith("vsoil/") for f in files), rule
+
+
+def test_lint_of_the_test_config_is_clean(tmp_path):
+    run = _snakemake(tmp_path, TEST_CONFIG, "--lint")
+    assert run.returncode == 0, (run.stdout + run.stderr)[-3000:]
+    assert "Lints for" not in run.stdout + run.stderr
