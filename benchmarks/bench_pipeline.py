@@ -1,49 +1,152 @@
-"""Wall time of the full paper reproduction, `snakemake -j2`, from a clean state.
+"""Wall time of the full paper reproduction, `snakemake -j2`, clean and up to date.
 
-Runs the workflow into a fresh temporary directory (nothing cached), then once more
-to show that an up-to-date run does nothing. Prints the times; asserts nothing.
+For each tree (this one and, with ``--baseline DIR``, another checkout of vsoil), runs the
+paper config into a fresh temporary directory (nothing cached: clean), then `snakemake -j2`
+again on the finished directory (no-op: nothing to do). Repeats that ``--repeat`` times,
+the trees back to back in every round so that both see the same machine load, and prints
+min and median of each, the ratio baseline/this tree, the CPU time the runs used (user +
+system of snakemake and its jobs: less sensitive than wall time to other load on the
+machine), the job count and, from the last clean run, where the time went (job wall time
+per rule). Asserts nothing.
 
-    python benchmarks/bench_pipeline.py
+    python benchmarks/bench_pipeline.py                          # this tree
+    python benchmarks/bench_pipeline.py --baseline /work/baseline --repeat 3
+
+Each tree runs with PYTHONPATH set to it, so its own vsoil is imported. Timings on a shared
+or busy machine are noisy: compare trees only within one invocation.
 """
 
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import resource
 import shutil
+import statistics
 import subprocess
+import sys
 import tempfile
 import time
+from collections import defaultdict
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-SECTION2 = [f"reports/paper/fig{i}.png" for i in range(4, 9)]
+def snakemake_exe():
+    """The snakemake next to this Python (no shell shim in between), else the one on PATH."""
+    here = Path(sys.executable).with_name("snakemake")
+    return str(here) if here.is_file() else shutil.which("snakemake")
 
 
-def run(workdir, *targets):
-    cmd = ["snakemake", "-j2", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(workdir),
-           "--configfile", str(ROOT / "config" / "config.yaml"), "--quiet", "all", "--", *(targets or ["all"])]
-    t0 = time.perf_counter()
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    dt = time.perf_counter() - t0
+def _cpu_children():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def run(tree, workdir, *extra):
+    """One `snakemake -j2` of the paper config of ``tree`` in ``workdir``: (wall s, CPU s, stdout+stderr)."""
+    cmd = [snakemake_exe(), "-j2", "--snakefile", str(tree / "Snakefile"), "--directory", str(workdir),
+           "--configfile", str(tree / "config" / "config.yaml"), *extra]
+    env = dict(os.environ, PYTHONPATH=str(tree), MPLBACKEND="Agg")
+    cpu0, t0 = _cpu_children(), time.perf_counter()
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    wall, cpu = time.perf_counter() - t0, _cpu_children() - cpu0
     if proc.returncode:
-        raise SystemExit(proc.stderr[-4000:])
-    return dt
+        raise SystemExit(f"{' '.join(cmd)} failed:\n{proc.stderr[-4000:]}")
+    return wall, cpu, proc.stdout + proc.stderr
+
+
+def job_count(tree):
+    """Jobs of a clean run, from a dry run's job stats."""
+    with tempfile.TemporaryDirectory() as tmp:
+        _, _, out = run(tree, tmp, "-n")
+    m = re.search(r"^total\s+(\d+)", out, re.M)
+    return int(m.group(1)) if m else None
+
+
+def rule_times(workdir):
+    """{rule: (jobs, summed job wall time [s])} of a finished run, from Snakemake's metadata."""
+    jobs = {}  # one record per output file; a job's outputs share its hash and end time
+    for f in (Path(workdir) / ".snakemake" / "metadata").iterdir():
+        try:
+            m = json.loads(f.read_text())
+            key = (m["rule"], m["job_hash"], m["endtime"])
+            jobs[key] = min(jobs.get(key, m["starttime"]), m["starttime"])
+        except (OSError, ValueError, KeyError):
+            continue
+    out = defaultdict(lambda: [0, 0.0])
+    for (rule, _, end), start in jobs.items():
+        out[rule][0] += 1
+        out[rule][1] += end - start
+    return dict(out)
+
+
+def outputs(workdir):
+    return (len(list(Path(workdir, "results").rglob("*.nc"))), len(list(Path(workdir, "reports").rglob("*.png"))))
+
+
+def stats(values):
+    return f"min {min(values):6.1f} s, median {statistics.median(values):6.1f} s"
 
 
 def main():
-    with tempfile.TemporaryDirectory() as tmp:
-        sec2 = run(tmp, *SECTION2)
-    print(f"Section 2 (linear solves, Figs 4-8), snakemake -j2, clean state: {sec2:.1f} s (target <= 60 s)")
-    with tempfile.TemporaryDirectory() as tmp:
-        cold = run(tmp)
-        warm = run(tmp)
-        n_nc = len(list(Path(tmp, "results").rglob("*.nc")))
-        n_png = len(list(Path(tmp, "reports").rglob("*.png")))
-    print(f"full paper reproduction (all stages), snakemake -j2, clean state: {cold:.1f} s "
-          f"({n_nc} netCDF, {n_png} figures)")
-    print(f"second run (nothing to do): {warm:.1f} s")
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--baseline", type=Path, help="another vsoil checkout to time against this one")
+    ap.add_argument("--repeat", type=int, default=3, help="clean runs per tree (default 3)")
+    ap.add_argument("--noops", type=int, default=2, help="no-op runs after each clean run (default 2)")
+    args = ap.parse_args()
+    trees = {"this tree": ROOT}
+    if args.baseline is not None:
+        trees = {"baseline": args.baseline.resolve(), "this tree": ROOT}
+    print(f"snakemake: {snakemake_exe()}; {os.cpu_count()} CPUs; load average {os.getloadavg()[0]:.1f} at start")
+    for name, tree in trees.items():
+        print(f"  {name}: {tree}, {job_count(tree)} jobs in a clean run")
+    clean, clean_cpu, noop, noop_cpu, last = ({n: [] for n in trees} for _ in range(5))
+    for i in range(args.repeat):
+        for name, tree in trees.items():
+            with tempfile.TemporaryDirectory() as tmp:
+                wall, cpu, _ = run(tree, tmp, "--quiet", "all")
+                clean[name].append(wall)
+                clean_cpu[name].append(cpu)
+                for _ in range(args.noops):
+                    w, c, out = run(tree, tmp)
+                    if "Nothing to be done" not in out:
+                        print(f"  warning: the no-op run of {name} had something to do")
+                    noop[name].append(w)
+                    noop_cpu[name].append(c)
+                last[name] = (rule_times(tmp), outputs(tmp))
+            print(f"round {i + 1}/{args.repeat}, {name}: clean {wall:.1f} s (CPU {cpu:.0f} s), "
+                  f"no-op {', '.join(f'{w:.2f}' for w in noop[name][-args.noops:])} s; "
+                  f"load average {os.getloadavg()[0]:.1f}", flush=True)
+    print()
+    print("full paper reproduction, snakemake -j2:")
+    for name in trees:
+        n_nc, n_png = last[name][1]
+        print(f"  {name:9}  clean: {stats(clean[name])} (CPU median {statistics.median(clean_cpu[name]):.0f} s; "
+              f"{n_nc} netCDF, {n_png} figures)")
+        print(f"  {'':9}  no-op: {stats(noop[name])} (CPU median {statistics.median(noop_cpu[name]):.2f} s)")
+    if "baseline" in trees:
+        for label, data in (("clean", clean), ("no-op", noop)):
+            ratio = statistics.median(data["baseline"]) / statistics.median(data["this tree"])
+            best = min(data["baseline"]) / min(data["this tree"])
+            print(f"  baseline / this tree, {label}: {ratio:.2f}x (medians), {best:.2f}x (minima)")
+    print()
+    print("where the time went (last clean run; summed wall time of each rule's jobs):")
+    rules = sorted({r for name in trees for r in last[name][0]},
+                   key=lambda r: -max(last[name][0].get(r, (0, 0.0))[1] for name in trees))
+    print(f"  {'rule':18}" + "".join(f"{name:>22}" for name in trees))
+    for rule in rules:
+        cells = []
+        for name in trees:
+            n, t = last[name][0].get(rule, (0, 0.0))
+            cells.append(f"{n:3d} jobs {t:7.1f} s" if n else f"{'-':>17}")
+        print(f"  {rule:18}" + "".join(f"{c:>22}" for c in cells))
 
 
 if __name__ == "__main__":
-    if shutil.which("snakemake") is None:
+    if snakemake_exe() is None:
         raise SystemExit("snakemake is not installed: pip install -e .")
     main()
