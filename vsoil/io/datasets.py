@@ -27,8 +27,6 @@ import xarray as xr
 
 import vsoil
 
-from ..rheology import EULER_SCHEMES
-
 #: Global ``Conventions``: the newest CF version that cfchecker (4.1.0) verifies.
 CONVENTIONS = "CF-1.8"
 #: Global ``complex_convention`` of a file holding complex values (not a CF convention).
@@ -430,6 +428,8 @@ def rheology_dataset(result, case):
     xarray.Dataset
         Proctor history, oedometer and seismic fits.
     """
+    from ..rheology import EULER_SCHEMES  # scipy: only the rheology stage needs it
+
     r = result
     data, coords = {}, {}
 

@@ -4,8 +4,6 @@ from __future__ import annotations
 
 from matplotlib.figure import Figure
 
-from ..assessment import wk_filter
-
 
 def passage_overview(ds, *, title=""):
     """Plot rut depth along the path, sinkage and contact force in time, raw and Wk-weighted sprung acceleration.
@@ -22,6 +20,8 @@ def passage_overview(ds, *, title=""):
     matplotlib.figure.Figure
         The figure.
     """
+    from ..assessment import wk_filter  # scipy.signal: not for no_renderer's placeholder
+
     fig = Figure(figsize=(9.0, 6.5), layout="constrained")
     axs = fig.subplots(2, 2)
     t = ds["time"].values
