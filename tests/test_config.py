@@ -76,9 +76,17 @@ def test_library_raises_value_error_on_the_same_inputs(key, value, words, ref_ca
 
 
 def test_negative_poisson_accepted_when_explicitly_allowed(paper_study):
+    """The linear model takes it (validate_case, linear_stage); a study does not, since the wayside
+    stage it runs for every case (Lamb's point load) needs nu >= 0 and would fail mid-run."""
+    from vsoil.study.config import validate_case
+
     study = copy.deepcopy(_raw_paper())
     study["cases"]["ref_clay"]["soil"].update(c_p=80, allow_negative_poisson=True)
-    assert validate_study(study)["cases"]["ref_clay"]["soil"]["allow_negative_poisson"] is True
+    case = validate_case(study["cases"]["ref_clay"])
+    assert case["soil"]["allow_negative_poisson"] is True
+    assert float(linear_stage(case)["z_rms"]) > 0
+    with pytest.raises(ConfigError, match=r"cases.ref_clay.soil.allow_negative_poisson: .*wayside stage"):
+        validate_study(study)
 
 
 def test_defaults_are_filled(paper_study):
@@ -120,3 +128,88 @@ def test_missing_soil_test_file_is_rejected(tmp_path):
     study["cases"]["ref_clay"]["rheology_tests"]["seismic"]["file"] = "nope.csv"
     with pytest.raises(ConfigError, match="rheology_tests.seismic.file: 'nope.csv' not found"):
         validate_study(study, source="x.yaml", base=ROOT / "config")
+
+
+_ANCHORED = """\
+study: anchored
+cases:
+  one:
+    soil: &soil {water_content: 25, dry_unit_weight: 10, max_dry_unit_weight: 17, c_p: 300, c_s: 60}
+    vehicle: &truck {model: quarter_car, sprung_mass: 3600, unsprung_mass: 400, tire_stiffness: 8.0e5,
+                     tire_loss_factor: 0.1, suspension_frequency: 1.5, suspension_damping_ratio: 0.15}
+    speed: 5.56
+    contact_radius: 0.178
+    roughness: &rough {c_sp: 3.0e-4, n: 1.6}
+    frequency: &grid {min: 0.1, max: 200.0, points: 100}
+    sinkage_band: &band [0.1, 150.0]
+  two:
+    soil: *soil
+    vehicle: *truck
+    speed: 5.56
+    contact_radius: 0.178
+    roughness: *rough
+    frequency: *grid
+    sinkage_band: *band
+  three:
+    soil: {<<: *soil, c_s: 70}
+    vehicle: {<<: *truck, sprung_mass: 5000}
+    speed: 5.56
+    contact_radius: 0.178
+    roughness: *rough
+    frequency: *grid
+sweep:
+  sites: [two]
+  vehicles: {truck: *truck}
+  speeds: [5.0]
+"""
+
+_OVERRIDE = """\
+cases:
+  one:
+    soil: {c_s: 50, water_content: 30}
+    vehicle: {sprung_mass: 7200}
+    roughness: {n: 2.0}
+    frequency: {points: 150}
+    sinkage_band: [0.2, 100.0]
+"""
+
+
+def test_override_never_changes_a_case_sharing_an_anchor(tmp_path):
+    """--configfile a b: overriding case 'one' in b leaves 'two' (plain aliases), 'three'
+    (``<<`` merges) and the sweep's vehicle, which shared one's anchors in a, as a wrote them."""
+    from vsoil.study.config import merge_configs, prepare_study
+
+    a, b = tmp_path / "a.yaml", tmp_path / "b.yaml"
+    a.write_text(_ANCHORED)
+    b.write_text(_OVERRIDE)
+    alone = merge_configs([a])
+    merged = merge_configs([a, b])
+    one = merged["cases"]["one"]
+    assert one["soil"]["c_s"] == 50 and one["soil"]["water_content"] == 30 and one["soil"]["c_p"] == 300
+    assert one["vehicle"]["sprung_mass"] == 7200 and one["roughness"]["n"] == 2.0
+    assert one["frequency"] == {"min": 0.1, "max": 200.0, "points": 150}
+    assert one["sinkage_band"] == [0.2, 100.0]
+    for name in ("two", "three"):
+        assert merged["cases"][name] == alone["cases"][name], name
+    assert merged["sweep"] == alone["sweep"]
+    assert merged["cases"]["two"]["soil"]["c_s"] == 60 and merged["cases"]["three"]["soil"]["c_s"] == 70
+    assert merged["cases"]["two"]["vehicle"]["sprung_mass"] == 3600
+    assert merged["cases"]["three"]["vehicle"]["sprung_mass"] == 5000
+    # no two places of the merged config are one object, so later changes cannot leak either
+    seen = {}
+
+    def walk(node, where):
+        if isinstance(node, (dict, list)):
+            assert id(node) not in seen, f"{where} is the same object as {seen[id(node)]}"
+            seen[id(node)] = where
+            for k, v in (node.items() if isinstance(node, dict) else enumerate(node)):
+                walk(v, f"{where}.{k}")
+
+    walk(merged, "<top>")
+    # the same through the workflow's entry point, defaults filled and the sweep expanded
+    _, study, points = prepare_study([a, b])
+    _, study_a, points_a = prepare_study([a])
+    assert study["cases"]["one"]["soil"]["c_s"] == 50
+    for name in ("two", "three"):
+        assert study["cases"][name] == study_a["cases"][name], name
+    assert points == points_a

@@ -17,7 +17,9 @@ from __future__ import annotations
 import copy
 import difflib
 import functools
+import math
 import re
+import warnings
 from importlib import resources
 from pathlib import Path
 
@@ -88,9 +90,20 @@ def _construct_float(loader, node):
 
 def _construct_mapping(loader, node, deep=False):
     seen = {}
+    merges = 0
     for key_node, _ in node.value:
         if key_node.tag == "tag:yaml.org,2002:merge":
-            continue  # "<<: *anchor" merges are allowed to be overridden
+            # one "<<: *anchor" (or "<<: [*a, *b]") per mapping, whose keys the mapping may
+            # override; a second "<<" is a duplicated key (which of the two wins differs
+            # between YAML tools)
+            merges += 1
+            if merges > 1:
+                raise ConfigError(f"line {key_node.start_mark.line + 1}: duplicated key '<<' (merge "
+                                  "several anchors with one '<<: [*a, *b]')")
+            continue
+        if not isinstance(key_node, yaml.ScalarNode):
+            raise ConfigError(f"line {key_node.start_mark.line + 1}: a mapping key must be a plain "
+                              f"scalar (a name), not a {'sequence' if isinstance(key_node, yaml.SequenceNode) else 'mapping'}")
         key = loader.construct_object(key_node, deep=deep)
         if key in seen:
             raise ConfigError(
@@ -130,6 +143,10 @@ def _unshared(data):
     return data
 
 
+#: The largest integer a float can hold without overflowing to infinity.
+_FLOAT_MAX_INT = int(np.finfo(float).max)
+
+
 def _check_finite(data, parts=()):
     """Refuse NaN and infinities (``.nan``, ``.inf``, ``1e400``) anywhere, naming the key."""
     if isinstance(data, dict):
@@ -141,6 +158,9 @@ def _check_finite(data, parts=()):
     elif isinstance(data, float) and not np.isfinite(data):
         raise ConfigError(f"{_path(parts)}: {data!r} is not a finite number (NaN and infinities are "
                           "refused; a literal such as 1e400 overflows to infinity)")
+    elif isinstance(data, int) and not isinstance(data, bool) and abs(data) > _FLOAT_MAX_INT:
+        raise ConfigError(f"{_path(parts)}: an integer of {len(str(abs(data)))} digits is too large for "
+                          "a floating-point number (every number of a study is used as a float)")
 
 
 def load_yaml(path):
@@ -289,7 +309,16 @@ def _error_lines(error, prefix, base):
 
 
 def _validated(instance, schema, prefix, base):
-    """Schema-check ``instance`` (raising with every error's key path) and fill defaults."""
+    """Schema-check ``instance`` (raising with every error's key path) and fill defaults.
+
+    NaN, infinities and integers too large for a float are refused first (a schema's
+    ``minimum`` is not violated by NaN), so that a study built in Python is held to the
+    same rule as a file read by :func:`load_yaml`.
+    """
+    try:
+        _check_finite(instance, tuple(base))
+    except ConfigError as exc:
+        raise ConfigError(f"{prefix}{exc}") from None
     errors = _schema_errors(instance, schema)
     if errors:
         lines = [line for e in errors for line in _error_lines(e, prefix, base)]
@@ -352,6 +381,11 @@ def _physics_checks(case, where, prefix):
         if rate < 250.0:
             fail("passage.dx", f"{case['passage']['dx']} m at {case['speed']} m/s samples at {rate:.0f} Hz; "
                  "the ISO 2631-1 Wk filter needs >= 250 Hz (dx <= speed/250)")
+    rough = case["roughness"]
+    if rough["contact_filter"] != "none" and rough["n_filtered"] < rough["n"]:
+        fail("roughness.n_filtered", f"{rough['n_filtered']} is below roughness.n = {rough['n']}: the contact "
+             "filter of eq (35) steepens the spectrum above f_crit (the tyre bridges wavelengths shorter than "
+             "its patch); a smaller exponent would amplify them without bound (b(f) falls linearly with f)")
     freq = case["frequency"]
     if freq["max"] <= freq["min"]:
         fail("frequency.max", f"{freq['max']} Hz must exceed frequency.min = {freq['min']} Hz")
@@ -362,6 +396,27 @@ def _physics_checks(case, where, prefix):
     if lo < freq["min"] or hi > freq["max"]:
         fail("sinkage_band", f"[{lo}, {hi}] Hz lies outside the solved range "
              f"[{freq['min']}, {freq['max']}] Hz")
+    n_in = _solved_in_band(freq, lo, hi)
+    if n_in < MIN_BAND_FREQUENCIES:
+        fail("sinkage_band", f"[{lo}, {hi}] Hz holds {n_in} of the {freq['points']} solved frequencies; "
+             f"the z_rms integral needs at least {MIN_BAND_FREQUENCIES} (widen the band or raise "
+             "frequency.points)")
+
+
+#: Largest m with which the Proctor blow is simulated (rheology_tests.proctor): above it the
+#: ODE of vsoil.rheology.proctor_history overflows or loses its elastic-rate root at the
+#: paper's a = B = 1.716e-5 (found for m = 0.6 ... 1 on the paper's clay and loam-like soils).
+PROCTOR_MAX_M = 0.5
+
+#: Fewest solved frequencies a band (sinkage, wayside) must hold: with fewer, the wayside
+#: maps cannot be computed and z_rms would rest on interpolated values only.
+MIN_BAND_FREQUENCIES = 2
+
+
+def _solved_in_band(freq, lo, hi):
+    """Number of frequencies of the log-spaced solve grid ``freq`` within [lo, hi] [Hz]."""
+    f = np.geomspace(freq["min"], freq["max"], int(freq["points"]))
+    return int(np.count_nonzero((f >= lo * (1 - 1e-12)) & (f <= hi * (1 + 1e-12))))
 
 
 def _cross_key_checks(case, fail):
@@ -378,6 +433,11 @@ def _cross_key_checks(case, fail):
     if way["f_min"] < freq["min"] or way["f_max"] > freq["max"]:
         fail("wayside", f"band [{way['f_min']}, {way['f_max']}] Hz lies outside the solved range "
              f"[{freq['min']}, {freq['max']}] Hz (frequency.min/max)")
+    n_in = _solved_in_band(freq, way["f_min"], way["f_max"])
+    if n_in < MIN_BAND_FREQUENCIES:
+        fail("wayside", f"band [{way['f_min']}, {way['f_max']}] Hz holds {n_in} of the {freq['points']} "
+             f"solved frequencies; the maps need at least {MIN_BAND_FREQUENCIES} (widen the band or raise "
+             "frequency.points)")
     for name, (rx, ry) in way["receivers"].items():
         if abs(ry) < case["contact_radius"]:
             fail(f"wayside.receivers.{name}", f"|y| = {abs(ry)} m is inside the contact patch "
@@ -397,7 +457,33 @@ def _cross_key_checks(case, fail):
         if hi > nyquist:
             fail("passage.field_band", f"upper edge {hi} Hz exceeds the passage's Nyquist frequency "
                  f"speed/(2 dx) = {nyquist:.1f} Hz")
+        # the field keeps the record's rfft lines k df (k >= 1, below the Nyquist line) in the band
+        n = int(round(pas["length"] / pas["dx"]))
+        df = case["speed"] / (n * pas["dx"])
+        k_lo, k_hi = max(1, math.ceil(lo / df - 1e-9)), min((n - 1) // 2, math.floor(hi / df + 1e-9))
+        if k_lo > k_hi:
+            fail("passage.field_band", f"[{lo}, {hi}] Hz holds no frequency of the passage: its record of "
+                 f"{pas['length']} m at {case['speed']} m/s resolves multiples of {df:.4g} Hz")
     tests = case.get("rheology_tests", {})
+    proctor = tests.get("proctor")
+    if proctor:
+        from ..rheology import FIG_A3_TIME
+
+        for key, m in (("rheology_tests.proctor.m", proctor["m"]), ("rheology.m", case.get("rheology", {}).get("m"))):
+            if m is not None and m > PROCTOR_MAX_M:
+                fail(key, f"{m} is above {PROCTOR_MAX_M}, where the Proctor blow of App. A "
+                     "(vsoil.rheology.proctor_history, run by the Proctor fit and by the Fig. A2/A3 study of "
+                     "rheology_tests.proctor) fails at the paper's a = B (sinh overflow or a lost root of the "
+                     f"elastic rate); it is tested for 0 <= m <= {PROCTOR_MAX_M}")
+
+        if proctor["euler_t_end"] < FIG_A3_TIME:
+            fail("rheology_tests.proctor.euler_t_end", f"{proctor['euler_t_end']} s ends before "
+                 f"t = {FIG_A3_TIME} s, where the convergence study reads the strain (Fig. A3)")
+        for dt in proctor["euler_dt"]:
+            if dt > FIG_A3_TIME / 10.0:
+                fail("rheology_tests.proctor.euler_dt", f"{dt} s is too coarse: the convergence study reads "
+                     f"the strain at t = {FIG_A3_TIME} s (Fig. A3) and needs at least 10 steps before it "
+                     f"(dt <= {FIG_A3_TIME / 10.0:g} s)")
     seismic = tests.get("seismic")
     if seismic and not seismic["f_min"] < seismic["f_max"]:
         fail("rheology_tests.seismic.f_min", f"{seismic['f_min']} Hz must be below f_max = {seismic['f_max']} Hz")
@@ -406,10 +492,11 @@ def _cross_key_checks(case, fail):
 def validate_study(study, *, source=None, base=None, check_sweep=True):
     """Validate a whole study mapping; return it with defaults filled in every case.
 
-    With ``base`` (the config file's directory) the soil-test files it names must exist.
-    With ``check_sweep`` the sweep points are expanded and validated too; a caller that
-    expands them itself (the workflow, :func:`prepare_study`) passes False, so that each
-    point is validated once.
+    With ``base`` (the config file's directory) the soil-test files it names must exist
+    and be readable, and the seismic test's fit must succeed on them. With ``check_sweep``
+    the sweep points are expanded and validated, and the budget checked
+    (:func:`vsoil.study.budget.check_budget`), too; a caller that does both itself
+    (:func:`prepare_study`) passes False, so that each point is validated once.
     """
     prefix = f"{source}: " if source else ""
     if not isinstance(study, dict):
@@ -422,23 +509,41 @@ def validate_study(study, *, source=None, base=None, check_sweep=True):
         study = _resolve_raw_inputs(study, prefix, Path(base))
     study = _validated(study, load_schema(), prefix, [])
     _check_names(study, prefix)
+    _check_outputs(study, prefix)
     for name, case in study["cases"].items():
         _physics_checks(case, f"cases.{name}", prefix)
+        soil = case["soil"]
+        if soil["c_p"] / soil["c_s"] < np.sqrt(2.0):
+            raise ConfigError(f"{prefix}cases.{name}.soil.allow_negative_poisson: c_p/c_s = "
+                              f"{soil['c_p'] / soil['c_s']:.4f} < sqrt(2) (a negative Poisson's ratio) is "
+                              "accepted by the linear model (vsoil.study.stages.linear_stage), but a study "
+                              "runs the wayside stage of every case, and Lamb's point load (vsoil.farfield) "
+                              "needs a Poisson's ratio >= 0")
         if base is not None:
             _check_data_files(case, f"cases.{name}", prefix, Path(base))
+            _check_seismic_test(case, f"cases.{name}", prefix, Path(base))
     for fig, spec in study.get("figures", {}).items():
         for name in spec["cases"]:
             if name not in study["cases"]:
                 raise ConfigError(f"{prefix}figures.{fig}.cases: unknown case {name!r}")
+        if "ylim" in spec and not spec["ylim"][0] < spec["ylim"][1]:
+            raise ConfigError(f"{prefix}figures.{fig}.ylim: {spec['ylim']}: the lower limit must be below the "
+                              "upper limit (a reversed axis would turn the figure upside down)")
     for name in study.get("sweep", {}).get("sites", []):
         if name not in study["cases"]:
             raise ConfigError(f"{prefix}sweep.sites: unknown case {name!r}")
-    if "sweep" in study and check_sweep:
+        radius = study["cases"][name]["contact_radius"]
+        for d in study["sweep"]["distances"]:
+            if d < radius:
+                raise ConfigError(f"{prefix}sweep.distances: {d} m is inside the contact patch of site {name!r} "
+                                  f"(radius {radius} m); the PPV there would be that at the patch edge")
+    if check_sweep:
+        from .budget import check_budget
         from .sweep import expand_sweep
 
         try:
-            expand_sweep(study)
-        except ConfigError as exc:
+            check_budget(study, len(expand_sweep(study)))
+        except ValueError as exc:
             raise ConfigError(f"{prefix}{exc}") from None
     for label, name in study.get("claims", {}).items():
         if name not in study["cases"]:
@@ -458,6 +563,43 @@ def _check_names(study, prefix):
     for kind in ("vehicles", "loads"):
         for name in study.get("sweep", {}).get(kind, {}) or {}:
             check_name(f"{prefix}sweep.{kind}.{name}", name)
+
+
+#: Files the workflow writes directly in results/<study>/, reports/<study>/ and logs/<study>/,
+#: next to one folder per case; a case may not be named like one of them (nor like a figure's
+#: ``<figure>.png``), and the folders ``sweep`` and ``figures`` are the workflow's own.
+OUTPUT_FILES = frozenset({"sweep.nc", "sweep.png", "config_used.yaml", "software_versions.txt", "claims.md",
+                          "claims.csv", "claims.log", "provenance.log", "sweep_gather.log", "sweep_figure.log"})
+OUTPUT_FOLDERS = frozenset({"sweep", "figures"})
+
+
+def _check_outputs(study, prefix):
+    """No two outputs of the study share a path, even on a case-insensitive file system.
+
+    Cases are folders of results/<study>/, reports/<study>/ and logs/<study>/, next to the
+    study's own files (:data:`OUTPUT_FILES`, one ``<figure>.png`` per figure) and folders
+    (:data:`OUTPUT_FOLDERS`). A figure named ``sweep`` would be drawn over the sweep figure.
+    Names that differ only in letter case are one folder on macOS and Windows.
+    """
+    figures = study.get("figures") or {f"{c}_{k}": None for c in study["cases"] for k in ("displacements", "stiffness")}
+    fig_files = {f"{fig}.png": fig for fig in figures}
+    for name in study["cases"]:
+        if name in OUTPUT_FILES or name in OUTPUT_FOLDERS:
+            raise ConfigError(f"{prefix}cases.{name}: collides with the study's own output {name!r} "
+                              "(rename the case)")
+        if name in fig_files:
+            raise ConfigError(f"{prefix}cases.{name}: collides with the figure {fig_files[name]!r} "
+                              f"(reports/<study>/{name}); rename the case or the figure")
+    if "sweep" in study and "sweep" in (study.get("figures") or {}):
+        raise ConfigError(f"{prefix}figures.sweep: collides with the study's own output sweep.png (the sweep "
+                          "figure); rename the figure")
+    for kind, names in (("cases", list(study["cases"])), ("figures", list(study.get("figures") or {}))):
+        seen = {}
+        for name in names:
+            other = seen.setdefault(name.casefold(), name)
+            if other != name:
+                raise ConfigError(f"{prefix}{kind}.{other} and {kind}.{name} differ only in letter case: one "
+                                  "folder on a case-insensitive file system (macOS, Windows); rename one")
 
 
 def prepare_study(paths, *, base=None):
@@ -496,53 +638,76 @@ def prepare_study(paths, *, base=None):
     return raw, study, points
 
 
-RAW_INPUTS = {
-    # block -> (allowed keys, required keys, defaults)
-    "soil.seismic_survey": ({"file", "poisson_ratio", "c_p", "f_min", "f_max", "noise_window"}, {"file"},
-                            {"f_min": 5.0, "f_max": 60.0}),
-    "roughness.profile": ({"file", "omega_min", "omega_max"}, {"file"},
-                          {"omega_min": 0.15, "omega_max": 5.0}),
-}
+#: Raw-measurement blocks: where they sit in a case and the schema ``$defs`` entry of each.
+RAW_INPUTS = {"soil.seismic_survey": "seismic_survey", "roughness.profile": "roughness_profile"}
+
+
+def _raw_file(key, name, base):
+    """``base / name`` if it is a regular file, else :class:`ConfigError` naming ``key``."""
+    path = base / name
+    if path.is_dir():
+        raise ConfigError(f"{key}: {name!r} is a directory, not a data file (in {base})")
+    if not path.exists():
+        raise ConfigError(f"{key}: {name!r} not found in {base}")
+    if not path.is_file():
+        raise ConfigError(f"{key}: {name!r} is not a regular file (a device, FIFO or socket cannot be "
+                          "read as data)")
+    return path
 
 
 def _resolve_raw_inputs(study, prefix, base):
     """Turn raw-measurement blocks (a geophone survey, a surface profile) into numbers.
 
-    See :mod:`vsoil.site`; errors name the file, the key and the reason.
+    Each block is checked against its schema (``$defs.seismic_survey``,
+    ``$defs.roughness_profile``: types, ranges, unknown keys with a did-you-mean) and its
+    cross-key rules before its file is read; see :mod:`vsoil.study.site`. Errors name the
+    file, the key and the reason.
     """
     from .site import resolve_case
 
     if not isinstance(study.get("cases"), dict):
         return study
+    schema = load_schema()
     study = copy.deepcopy(study)
     for name, case in study["cases"].items():
         if not isinstance(case, dict):
             continue
         found = False
-        for block, (allowed, required, defaults) in RAW_INPUTS.items():
+        for block, definition in RAW_INPUTS.items():
             parent, key = block.split(".")
             spec = case.get(parent, {}).get(key) if isinstance(case.get(parent), dict) else None
             if spec is None:
                 continue
             found = True
-            where = f"{prefix}cases.{name}.{block}"
-            if not isinstance(spec, dict):
-                raise ConfigError(f"{where}: must be a mapping")
-            if set(spec) - allowed:
-                raise ConfigError(f"{where}: unknown keys {sorted(set(spec) - allowed)}")
-            for k in required - set(spec):
-                raise ConfigError(f"{where}.{k}: missing")
-            if block == "soil.seismic_survey" and ("poisson_ratio" in spec) == ("c_p" in spec):
-                raise ConfigError(f"{where}: give exactly one of poisson_ratio (assumed) or c_p "
-                                  "(measured) to turn c_R into c_S")
-            if block == "soil.seismic_survey" and any(k in case[parent] for k in ("c_p", "c_s")):
-                raise ConfigError(f"{where}: give either c_p/c_s or seismic_survey, not both")
-            if block == "roughness.profile" and any(k in case[parent] for k in ("c_sp", "n")):
+            where = f"cases.{name}.{block}"
+            spec = _validated(spec, {**schema["$defs"][definition], "$defs": schema["$defs"]}, prefix, [where])
+            where = f"{prefix}{where}"
+            lo_key, hi_key = ("f_min", "f_max") if key == "seismic_survey" else ("omega_min", "omega_max")
+            unit = "Hz" if key == "seismic_survey" else "cycle/m"
+            if not spec[lo_key] < spec[hi_key]:
+                raise ConfigError(f"{where}.{lo_key}: {spec[lo_key]} {unit} must be below {hi_key} = "
+                                  f"{spec[hi_key]} {unit}")
+            if key == "seismic_survey":
+                if ("poisson_ratio" in spec) == ("c_p" in spec):
+                    raise ConfigError(f"{where}: give exactly one of poisson_ratio (assumed) or c_p "
+                                      "(measured) to turn c_R into c_S")
+                if any(k in case[parent] for k in ("c_p", "c_s")):
+                    raise ConfigError(f"{where}: give either c_p/c_s or seismic_survey, not both")
+                window = spec.get("noise_window")
+                if window is not None and not window[0] < window[1]:
+                    raise ConfigError(f"{where}.noise_window: [{window[0]}, {window[1]}] s: the start must be "
+                                      "before the end")
+            elif any(k in case[parent] for k in ("c_sp", "n")):
                 raise ConfigError(f"{where}: give either c_sp/n or profile, not both")
-            if not (base / spec["file"]).is_file():
-                raise ConfigError(f"{where}.file: {spec['file']!r} not found in {base}")
-            case[parent][key] = {**defaults, **spec}
+            _raw_file(f"{where}.file", spec["file"], base)
+            case[parent][key] = spec
         if found:
+            # resolve_case needs both blocks as mappings (the schema would say so only later)
+            for part in ("soil", "roughness"):
+                if part not in case:
+                    raise ConfigError(f"{prefix}cases.{name}: {part!r} is a required property")
+                if not isinstance(case[part], dict):
+                    raise ConfigError(f"{prefix}cases.{name}.{part}: {case[part]!r} is not of type 'object'")
             try:
                 study["cases"][name] = resolve_case(case, base)
             except ValueError as exc:
@@ -569,6 +734,58 @@ def _check_data_files(case, where, prefix, base):
                 validate_oedometer_curves(read_oedometer_csv(path, spec["kind"]), kind=spec["kind"])
         except ValueError as exc:
             raise ConfigError(f"{key}: {exc}") from None
+
+
+def _check_seismic_test(case, where, prefix, base):
+    """The seismic soil test (App. C) of a case runs to its end, else :class:`ConfigError`.
+
+    After :func:`_check_data_files` has read the geophone file: it needs two receivers at
+    distinct distances (the two nearest are compared), a band below the records' Nyquist
+    frequency holding at least 3 of their spectral lines, and the loss-factor fit of eq (C-6)
+    itself, which is run here as the rheology job runs it (a few milliseconds), so that a fit
+    that cannot succeed on these records (e.g. a band where the spectra give a negative loss
+    factor) fails now, not in the job.
+    """
+    spec = case.get("rheology_tests", {}).get("seismic")
+    if not spec:
+        return
+    from .. import seismic
+    from ..io.readers import read_geophone_csv
+    from ..soil import characterize
+
+    key = f"{prefix}{where}.rheology_tests.seismic"
+    name = spec["file"]
+    t, records, offsets = read_geophone_csv(base / name)
+    if offsets.size < 2:
+        raise ConfigError(f"{key}.file: {name!r} holds {offsets.size} receiver; the loss-factor fit (eq C-6) "
+                          "compares the spectra at two distances")
+    near = np.sort(offsets)[:2]
+    if near[0] == near[1]:
+        raise ConfigError(f"{key}.file: {name!r}: the two nearest receivers are both at {near[0]:g} m; the "
+                          "loss-factor fit (eq C-6) needs two distinct distances")
+    nyquist = 0.5 / float(t[1] - t[0])
+    if spec["f_max"] > nyquist:
+        raise ConfigError(f"{key}.f_max: {spec['f_max']} Hz exceeds the Nyquist frequency {nyquist:g} Hz of "
+                          f"{name!r}")
+    f, spectra, off = seismic.spectra_from_records(t, records, offsets)
+    lines = int(np.count_nonzero((f > 0) & (f >= spec["f_min"]) & (f <= spec["f_max"])))
+    if lines < 3:
+        raise ConfigError(f"{key}: band [{spec['f_min']}, {spec['f_max']}] Hz holds {lines} frequencies of the "
+                          f"records of {name!r} (spacing {f[1]:.3g} Hz); the fit needs at least 3")
+    s = case["soil"]
+    soil = characterize(water_content=s["water_content"], dry_unit_weight=s["dry_unit_weight"],
+                        max_dry_unit_weight=s["max_dry_unit_weight"], c_p=s["c_p"], c_s=s["c_s"],
+                        density_reading=s["density_reading"], specific_energy=s["specific_energy"],
+                        allow_negative_poisson=s["allow_negative_poisson"])
+    order = np.argsort(off)[:2]
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # e.g. the near-field warning: the rheology job logs it
+            seismic.m_from_spectra(f, np.abs(spectra[order[0]]), np.abs(spectra[order[1]]), off[order[0]],
+                                   off[order[1]], float(soil.c_r), f_range=(spec["f_min"], spec["f_max"]))
+    except ValueError as exc:
+        raise ConfigError(f"{key}: the loss-factor fit of {name!r} in [{spec['f_min']}, {spec['f_max']}] Hz "
+                          f"fails: {exc}") from None
 
 
 def load_study(path):

@@ -16,15 +16,21 @@ import itertools
 
 import numpy as np
 
-from .. import assessment, farfield
-from ..linear import band_mean_square
 from .config import ConfigError, validate_case
-from .stages import characterize_case, linear_solution
+
+# The physics (assessment, farfield, linear, stages; scipy.signal among them, seconds to
+# import) is imported by summarize_point only: the workflow imports this module to expand
+# the sweep when it parses the Snakefile, before any job.
+
+
+#: Longest sweep-point name: it becomes results/<study>/sweep/<point>.json (and a hidden
+#: ``.<point>.json.tmp`` while written), within the 255 bytes of a file name.
+MAX_POINT_NAME = 200
 
 
 def point_name(site, vehicle, load, speed):
-    """Stable, filesystem-safe name of a sweep point."""
-    return f"{site}__{vehicle}__{load}__v{speed:g}".replace(".", "p")
+    """Stable, filesystem-safe name of a sweep point (``.`` -> ``p``, no ``+`` of an exponent)."""
+    return f"{site}__{vehicle}__{load}__v{speed:g}".replace(".", "p").replace("+", "")
 
 
 def expand_sweep(study):
@@ -35,13 +41,14 @@ def expand_sweep(study):
     load) combination is validated once (``ConfigError`` naming the sweep entry on a bad
     combination); the speeds, positive by the schema, enter no other check once the
     passage and soil tests are dropped. Two points whose names would coincide (e.g.
-    speeds 5.0 and 5.0000001, or vehicles ``t1.5`` and ``t1p5``) are refused, since
-    their results would overwrite each other.
+    speeds 5.0 and 5.0000001, or vehicles ``t1.5`` and ``t1p5``), also when they differ
+    only in letter case (one file on macOS and Windows), are refused, since their results
+    would overwrite each other; so is a name longer than :data:`MAX_POINT_NAME`.
     """
     sweep = study.get("sweep")
     if not sweep:
         return {}
-    points = {}
+    points, folded = {}, {}
     loads = sweep.get("loads") or {"base": {}}
     for site, (vname, vehicle), (lname, load) in itertools.product(
             sweep["sites"], sweep["vehicles"].items(), loads.items()):
@@ -58,10 +65,15 @@ def expand_sweep(study):
         for speed in sweep["speeds"]:
             name = point_name(site, vname, lname, float(speed))
             coords = {"site": site, "vehicle": vname, "load": lname, "speed": float(speed)}
-            if name in points:
-                raise ConfigError(f"sweep: points {_label(points[name][0])} and {_label(coords)} would "
-                                  f"both be named {name!r}; rename a vehicle or load, or space the speeds "
-                                  "further apart")
+            if len(name) > MAX_POINT_NAME:
+                raise ConfigError(f"sweep: point {_label(coords)} would be named {name!r}, {len(name)} characters, "
+                                  f"more than the {MAX_POINT_NAME} a file name of the sweep may have; shorten the "
+                                  "site, vehicle or load name")
+            other = folded.setdefault(name.casefold(), name)
+            if name in points or other != name:
+                raise ConfigError(f"sweep: points {_label(points[other][0])} and {_label(coords)} would "
+                                  f"both be named {name!r}{'' if other == name else f' (as {other!r} on a case-insensitive file system)'}; "
+                                  "rename a vehicle or load, or space the speeds further apart")
             points[name] = (coords, {**copy.deepcopy(case), "speed": float(speed)})
     return points
 
@@ -74,13 +86,20 @@ def summarize_point(case, distances):
     """Scalar summary of one validated case (linear model) and wayside PPV at ``distances`` [m].
 
     PPV: the quasi-static passage maximum of the Davenport peak estimate
-    (:func:`vsoil.farfield.wayside_map`) for receivers abreast of the path centre.
+    (:func:`vsoil.farfield.wayside_map`) for receivers abreast of the path centre, over the
+    site's wayside band (``wayside.f_min``/``f_max``, default 1-200 Hz, inside the solved
+    range by validation).
     """
+    from .. import assessment, farfield
+    from ..linear import band_mean_square
+    from .stages import characterize_case, linear_solution
+
     soil = characterize_case(case)
     s = linear_solution(case, soil=soil)
     f = s.frequency
     s_ff = s.psd(s.F)
-    band = (f >= 1.0) & (f <= min(200.0, f[-1]))
+    way = case["wayside"]
+    band = (f >= way["f_min"]) & (f <= way["f_max"])
     out = {
         "z_rms": s.z_rms_df if case["sinkage_convention"] == "per_hz" else s.z_rms_domega,
         "z_rms_domega": s.z_rms_domega,

@@ -80,6 +80,27 @@ properties:
       LOAM: {type: string}
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
+  seismic_survey:
+    type: object
+    additionalProperties: false
+    required: [file]
+    description: "soil.seismic_survey: a geophone survey replacing c_p and c_s (vsoil.study.site); resolved before the case is validated."
+    properties:
+      file: {type: string, description: "Geophone CSV time_s,offset_<x>m,... [s, m/s], relative to the config's directory."}
+      c_p: {$ref: "#/$defs/positive", description: "Measured P-wave speed [m/s] (refraction); instead of poisson_ratio."}
+      poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Assumed Poisson's ratio [-]; instead of c_p."}
+      f_min: {$ref: "#/$defs/positive", default: 5.0, description: "Lowest frequency of the SASW median [Hz]."}
+      f_max: {$ref: "#/$defs/positive", default: 60.0, description: "Highest frequency of the SASW median [Hz]."}
+      noise_window: {type: array, minItems: 2, maxItems: 2, items: {type: number}, description: "Pre-trigger window [t_a, t_b] [s] (default: the first tenth of the record)."}
+  roughness_profile:
+    type: object
+    additionalProperties: false
+    required: [file]
+    description: "roughness.profile: a measured surface profile replacing c_sp and n (vsoil.study.site)."
+    properties:
+      file: {type: string, description: "Profile CSV distance_m,elevation_m [m], uniform spacing, relative to the config's directory."}
+      omega_min: {$ref: "#/$defs/positive", default: 0.15, description: "Lowest wavenumber of the C_sp Omega^-N fit [cycle/m]."}
+      omega_max: {$ref: "#/$defs/positive", default: 5.0, description: "Highest wavenumber of the fit [cycle/m]."}
   case:
     type: object
     additionalProperties: false
@@ -240,7 +261,7 @@ $defs:
         properties:
           length: {$ref: "#/$defs/positive", default: 50.0, description: "Path length [m]."}
           dx: {$ref: "#/$defs/positive", default: 0.02, description: "Profile / output spacing [m]."}
-          seed: {type: integer, minimum: 0, default: 2008, description: "Seed of the roughness realization (same seed, same numbers)."}
+          seed: {type: integer, minimum: 0, maximum: 9223372036854775807, default: 2008, description: "Seed of the roughness realization (same seed, same numbers); at most 2^63 - 1, as it is stored as a 64-bit integer."}
           rule: {enum: [ratchet, loading, symmetric], default: ratchet, description: "Compaction rule of the lumped Keedwell dashpot (docs/timedomain.md)."}
           frames: {type: integer, minimum: 2, maximum: 5000, default: 200, description: "Frames of the wayside field in the recording."}
           field_x: {type: array, minItems: 3, maxItems: 3, items: {type: number}, default: [-20.0, 70.0, 46], description: "Field grid along the path [start m, end m, points]."}
