@@ -1,0 +1,4 @@
+# expect: not a text file
+# class: yaml
+study: hostile
+description: ÿþ

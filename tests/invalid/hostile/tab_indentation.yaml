@@ -1,0 +1,5 @@
+# expect: not valid YAML
+# class: yaml
+study: hostile
+cases:
+	site: {}

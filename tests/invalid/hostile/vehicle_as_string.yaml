@@ -1,0 +1,12 @@
+# expect: cases.site.vehicle: 'quarter_car' is not of type 'object'
+# class: types
+study: hostile
+cases:
+  site:
+    soil: {water_content: 25, dry_unit_weight: 10, max_dry_unit_weight: 17, c_p: 300, c_s: 60}
+    vehicle: quarter_car
+    speed: 5.56
+    contact_radius: 0.178
+    roughness: {c_sp: 0.0003, n: 1.6}
+    frequency: {min: 0.1, max: 200.0, points: 200}
+    sinkage_band: [0.1, 150.0]
