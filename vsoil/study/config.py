@@ -359,6 +359,10 @@ def _physics_checks(case, where, prefix):
         fail("soil.c_p", f"c_p/c_s = {soil['c_p'] / soil['c_s']:.4f} < sqrt(2) means a negative "
              "Poisson's ratio; set soil.allow_negative_poisson: true if that is intended")
     veh = case["vehicle"]
+    unused = sorted(set(veh) - {"model"} - VEHICLE_KEYS[veh["model"]])
+    if unused:
+        fail(f"vehicle.{unused[0]}", f"is not used by model {veh['model']} (which takes "
+             f"{', '.join(sorted(VEHICLE_KEYS[veh['model']]))}); remove it or change the model")
     if veh["model"] == "quarter_car":
         by_freq = {"suspension_frequency", "suspension_damping_ratio"} & veh.keys()
         by_coef = {"suspension_stiffness", "suspension_damping"} & veh.keys()
@@ -401,6 +405,36 @@ def _physics_checks(case, where, prefix):
         fail("sinkage_band", f"[{lo}, {hi}] Hz holds {n_in} of the {freq['points']} solved frequencies; "
              f"the z_rms integral needs at least {MIN_BAND_FREQUENCIES} (widen the band or raise "
              "frequency.points)")
+
+
+#: The vehicle keys each model uses (vsoil.vehicle.vehicle_from_config); any other is refused,
+#: since it would be silently ignored.
+VEHICLE_KEYS = {
+    "rigid_wheel": frozenset({"unsprung_mass"}),
+    "unsuspended_rigid": frozenset({"vehicle_mass"}),
+    "unsuspended_tire": frozenset({"vehicle_mass", "tire_stiffness", "tire_loss_factor"}),
+    "quarter_car": frozenset({"sprung_mass", "unsprung_mass", "tire_stiffness", "tire_loss_factor",
+                              "suspension_frequency", "suspension_damping_ratio", "suspension_stiffness",
+                              "suspension_damping"}),
+}
+
+
+def _settings_without_effect(study, prefix):
+    """Refuse settings a case writes that would do nothing (checked on the case as written,
+    before defaults): the non-linear settings and the Fig. A2 time steps without ``rheology``."""
+    cases = study.get("cases")
+    for name, case in (cases.items() if isinstance(cases, dict) else ()):
+        if not isinstance(case, dict) or "rheology" in case:
+            continue
+        for key in ("linearization", "nonlinear"):
+            if key in case:
+                raise ConfigError(f"{prefix}cases.{name}.{key}: has no effect: the case has no rheology, and "
+                                  "the non-linear solve runs only for a case with one")
+        proctor = (case.get("rheology_tests") or {}).get("proctor") if isinstance(case.get("rheology_tests"), dict) else None
+        for key in ("euler_dt", "euler_t_end"):
+            if isinstance(proctor, dict) and key in proctor:
+                raise ConfigError(f"{prefix}cases.{name}.rheology_tests.proctor.{key}: has no effect: the Fig. A2 "
+                                  "convergence study simulates the case's rheology, and the case has none")
 
 
 #: Largest m with which the Proctor blow is simulated (rheology_tests.proctor): above it the
@@ -507,6 +541,7 @@ def validate_study(study, *, source=None, base=None, check_sweep=True):
                               "(soil.seismic_survey, roughness.profile); a config may not set it")
     if base is not None:
         study = _resolve_raw_inputs(study, prefix, Path(base))
+    _settings_without_effect(study, prefix)
     study = _validated(study, load_schema(), prefix, [])
     _check_names(study, prefix)
     _check_outputs(study, prefix)

@@ -231,6 +231,8 @@ entry("deep_nesting", "yaml", "nested deeper than 40 levels",
       _text(top_lines="description: " + "[" * 60 + "x" + "]" * 60 + "\n"))
 entry("python_object_new", "yaml", "not valid YAML: could not determine a constructor for the tag",
       _text(top_lines="description: !!python/object/new:os.system [echo pwned]\n"))
+entry("python_object_tag", "yaml", "not valid YAML: could not determine a constructor for the tag 'tag:yaml.org,2002:python/object:vsoil.study.config.ConfigError'",
+      _study({"vehicle": raw("!!python/object:vsoil.study.config.ConfigError {args: [boom]}")}))
 entry("python_name_tag", "yaml", "not valid YAML: could not determine a constructor for the tag 'tag:yaml.org,2002:python/name:os.system'",
       _text(top_lines="description: !!python/name:os.system ''\n"))
 entry("python_tuple_tag", "yaml", "not valid YAML: could not determine a constructor",
@@ -388,6 +390,17 @@ entry("proctor_m_above_tested", "crosskey", "cases.site.rheology_tests.proctor.m
       _study({"rheology_tests": {"proctor": {"m": 0.7}}}))
 entry("rheology_m_with_proctor", "crosskey", "cases.site.rheology.m: 0.6 is above 0.5, where the Proctor blow",
       _study({"rheology": {**_RHEOLOGY, "m": 0.6}, "rheology_tests": {"proctor": {"m": 0.5}}}))
+entry("rigid_wheel_with_quarter_car_keys", "crosskey",
+      "cases.site.vehicle.sprung_mass: is not used by model rigid_wheel (which takes unsprung_mass)",
+      _study({"vehicle.model": "rigid_wheel"}))
+entry("tire_model_with_suspension", "crosskey",
+      "cases.site.vehicle.suspension_frequency: is not used by model unsuspended_tire",
+      _study({"vehicle": {"model": "unsuspended_tire", "vehicle_mass": 4000, "tire_stiffness": 8.0e5,
+                          "tire_loss_factor": 0.1, "suspension_frequency": 1.5}}))
+entry("nonlinear_without_rheology", "crosskey", "cases.site.linearization: has no effect: the case has no rheology",
+      _study({"linearization": "statistical"}))
+entry("euler_dt_without_rheology", "crosskey", "cases.site.rheology_tests.proctor.euler_dt: has no effect",
+      _study({"rheology_tests": {"proctor": {"m": 0.5, "euler_dt": [1e-6]}}}))
 entry("survey_band_reversed", "crosskey", "cases.site.soil.seismic_survey.f_min: 60.0 Hz must be below f_max = 10.0 Hz",
       _study({"soil": {"water_content": 20, "dry_unit_weight": 13, "max_dry_unit_weight": 17.5,
                        "seismic_survey": {"file": "../../../config/sites/example/geophones.csv", "c_p": 350.0,

@@ -1,0 +1,13 @@
+# expect: cases.site.vehicle.suspension_frequency: is not used by model unsuspended_tire
+# class: crosskey
+study: hostile
+cases:
+  site:
+    soil: {water_content: 25, dry_unit_weight: 10, max_dry_unit_weight: 17, c_p: 300, c_s: 60}
+    vehicle: {model: unsuspended_tire, vehicle_mass: 4000, tire_stiffness: 800000.0, tire_loss_factor: 0.1,
+      suspension_frequency: 1.5}
+    speed: 5.56
+    contact_radius: 0.178
+    roughness: {c_sp: 0.0003, n: 1.6}
+    frequency: {min: 0.1, max: 200.0, points: 200}
+    sinkage_band: [0.1, 150.0]
