@@ -16,14 +16,20 @@ import itertools
 
 import numpy as np
 
-from .. import assessment, farfield
-from ..linear import band_mean_square
 from .config import ConfigError, check_speed, unshared_copy, validate_case, validity_warnings
-from .stages import characterize_case, linear_solution
+
+# The physics (assessment, farfield, linear, stages; scipy.signal among them, seconds to
+# import) is imported by summarize_point only: the workflow imports this module to expand
+# the sweep when it parses the Snakefile, before any job.
+
+
+#: Longest sweep-point name: it becomes results/<study>/sweep/<point>.json (and a hidden
+#: ``.<point>.json.tmp`` while written), within the 255 bytes of a file name.
+MAX_POINT_NAME = 200
 
 
 def point_name(site, vehicle, load, speed):
-    """Return the stable, filesystem-safe name of a sweep point.
+    """Return the stable, filesystem-safe name of a sweep point (``.`` -> ``p``, no ``+`` of an exponent).
 
     Parameters
     ----------
@@ -41,19 +47,20 @@ def point_name(site, vehicle, load, speed):
     str
         The name, e.g. ``clay__truck__empty__v5p56``.
     """
-    return f"{site}__{vehicle}__{load}__v{speed:g}".replace(".", "p")
+    return f"{site}__{vehicle}__{load}__v{speed:g}".replace(".", "p").replace("+", "")
 
 
 def expand_sweep(study):
-    """Expand a validated study's sweep into its points: ``{name: (coords, case)}``.
+    """All sweep points of a validated study: ``{name: (coords, case)}``.
 
     ``coords`` is ``{"site", "vehicle", "load", "speed"}``; ``case`` the base case with
     the vehicle block, the load overrides and the speed applied. Each (site, vehicle,
     load) combination is validated once (``ConfigError`` naming the sweep entry on a bad
     combination); the speeds, positive by the schema, enter no other check once the
     passage and soil tests are dropped. Two points whose names would coincide (e.g.
-    speeds 5.0 and 5.0000001, or vehicles ``t1.5`` and ``t1p5``) are refused, since
-    their results would overwrite each other.
+    speeds 5.0 and 5.0000001, or vehicles ``t1.5`` and ``t1p5``), also when they differ
+    only in letter case (one file on macOS and Windows), are refused, since their results
+    would overwrite each other; so is a name longer than :data:`MAX_POINT_NAME`.
 
     Parameters
     ----------
@@ -68,7 +75,7 @@ def expand_sweep(study):
     sweep = study.get("sweep")
     if not sweep:
         return {}
-    points = {}
+    points, folded = {}, {}
     loads = sweep.get("loads") or {"base": {}}
     for site, (vname, vehicle), (lname, load) in itertools.product(
             sweep["sites"], sweep["vehicles"].items(), loads.items()):
@@ -85,10 +92,15 @@ def expand_sweep(study):
         for speed in sweep["speeds"]:
             name = point_name(site, vname, lname, float(speed))
             coords = {"site": site, "vehicle": vname, "load": lname, "speed": float(speed)}
-            if name in points:
-                raise ConfigError(f"sweep: points {_label(points[name][0])} and {_label(coords)} would "
-                                  f"both be named {name!r}; rename a vehicle or load, or space the speeds "
-                                  "further apart")
+            if len(name) > MAX_POINT_NAME:
+                raise ConfigError(f"sweep: point {_label(coords)} would be named {name!r}, {len(name)} characters, "
+                                  f"more than the {MAX_POINT_NAME} a file name of the sweep may have; shorten the "
+                                  "site, vehicle or load name")
+            other = folded.setdefault(name.casefold(), name)
+            if name in points or other != name:
+                raise ConfigError(f"sweep: points {_label(points[other][0])} and {_label(coords)} would "
+                                  f"both be named {name!r}{'' if other == name else f' (as {other!r} on a case-insensitive file system)'}; "
+                                  "rename a vehicle or load, or space the speeds further apart")
             point = {**unshared_copy(case), "speed": float(speed)}
 
             def fail(key, reason, name=name):
@@ -105,10 +117,12 @@ def _label(coords):
 
 
 def summarize_point(case, distances):
-    """Summarise one validated case (linear model) by scalars, with the wayside PPV at given distances.
+    """Scalar summary of one validated case (linear model) and wayside PPV at ``distances`` [m].
 
     PPV: the quasi-static passage maximum of the Davenport peak estimate
-    (:func:`vsoil.farfield.wayside_map`) for receivers abreast of the path centre.
+    (:func:`vsoil.farfield.wayside_map`) for receivers abreast of the path centre, over the
+    site's wayside band (``wayside.f_min``/``f_max``, default 1-200 Hz, inside the solved
+    range by validation).
 
     Parameters
     ----------
@@ -123,11 +137,16 @@ def summarize_point(case, distances):
         ``z_rms`` [m] (case convention), ``z_rms_domega`` [m], ``F_rms`` [N],
         ``a_w`` [m/s^2] and ``ppv`` per distance [m/s].
     """
+    from .. import assessment, farfield
+    from ..linear import band_mean_square
+    from .stages import characterize_case, linear_solution
+
     soil = characterize_case(case)
     s = linear_solution(case, soil=soil)
     f = s.frequency
     s_ff = s.psd(s.F)
-    band = (f >= 1.0) & (f <= min(200.0, f[-1]))
+    way = case["wayside"]
+    band = (f >= way["f_min"]) & (f <= way["f_max"])
     out = {
         "z_rms": s.z_rms_df if case["sinkage_convention"] == "per_hz" else s.z_rms_domega,
         "z_rms_domega": s.z_rms_domega,
