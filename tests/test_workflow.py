@@ -126,14 +126,14 @@ def test_code_inputs_follow_each_scripts_imports(code_inputs):
     # workflow/scripts/linear.py -> vsoil.study.stages -> vsoil.linear -> vsoil.halfspace ...
     assert {"vsoil/linear.py", "vsoil/halfspace.py", "vsoil/soil.py", "vsoil/vehicle.py", "vsoil/roughness.py",
             "vsoil/study/stages.py", "vsoil/study/config.py", "vsoil/io/datasets.py"} <= code_inputs["linear"]
-    assert "vsoil/timedomain.py" in code_inputs["passage"]
+    assert "vsoil/passage.py" in code_inputs["passage"]
     assert "vsoil/nonlinear.py" in code_inputs["nonlinear"]
     assert "vsoil/plots/nonlinear.py" in code_inputs["fig12"]
     assert "vsoil/nonlinear.py" not in code_inputs["fig12"]  # it plots nonlinear.nc, it does not solve
     # the figures draw from linear.nc: no solver and no other stage's plots are their inputs
     figure = code_inputs["figure"]
     assert {"vsoil/plots/linear.py", "vsoil/io/datasets.py"} <= figure
-    assert not {"vsoil/nonlinear.py", "vsoil/linear.py", "vsoil/timedomain.py", "vsoil/plots/wayside.py",
+    assert not {"vsoil/nonlinear.py", "vsoil/linear.py", "vsoil/passage.py", "vsoil/plots/wayside.py",
                 "vsoil/study/stages.py"} & figure
     assert "vsoil/plots/wayside.py" in code_inputs["wayside_figure"]
     assert "vsoil/nonlinear.py" not in code_inputs["wayside_figure"]

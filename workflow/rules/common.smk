@@ -310,6 +310,17 @@ def claims_wayside_input(wildcards):
     return [f"{RESULTS}/{ref}/wayside.nc"] if ref else []
 
 
+def claims_figure_inputs(wildcards):
+    """The paper figures the figure rows (F4-F8, F12, FA3) compare with the paper's."""
+    ref = STUDY.get("claims", {}).get("REF-CLAY")
+    out = [f"{REPORTS}/{fig}.png" for fig in figure_specs()] if STUDY.get("claims") else []
+    if ref and ref in NONLINEAR_CASES:
+        out.append(f"{REPORTS}/{ref}/fig12.png")
+    if ref and "fig_a3" in rheology_kinds(ref):
+        out.append(f"{REPORTS}/{ref}/rheology_fig_a3.png")
+    return out
+
+
 def all_outputs():
     out = expand(f"{RESULTS}/{{case}}/linear.nc", case=CASES)
     for case in CASES:

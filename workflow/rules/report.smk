@@ -29,17 +29,6 @@ rule figure:
         "../scripts/figure.py"
 
 
-def claims_figure_inputs(wildcards):
-    """The paper figures the figure rows (F4-F8, F12, FA3) compare with the paper's."""
-    ref = STUDY.get("claims", {}).get("REF-CLAY")
-    out = [f"{REPORTS}/{fig}.png" for fig in figure_specs()] if STUDY.get("claims") else []
-    if ref and ref in NONLINEAR_CASES:
-        out.append(f"{REPORTS}/{ref}/fig12.png")
-    if ref and "fig_a3" in rheology_kinds(ref):
-        out.append(f"{REPORTS}/{ref}/rheology_fig_a3.png")
-    return out
-
-
 rule claims:
     input:
         data=expand(f"{RESULTS}/{{case}}/linear.nc", case=sorted(set(STUDY.get("claims", {}).values()))),
