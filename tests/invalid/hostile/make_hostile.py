@@ -365,7 +365,8 @@ entry("sweep_speeds_collide", "crosskey",
       _study(top={"sweep": {**copy.deepcopy(_SWEEP), "speeds": [5.0, 5.0000001]}}))
 entry("sweep_vehicles_collide", "crosskey", "would both be named 'site__t1p5__empty__v2'",
       _study(top={"sweep": {**copy.deepcopy(_SWEEP), "vehicles": {"t1.5": _CASE["vehicle"], "t1p5": _CASE["vehicle"]}}}))
-entry("sweep_speed_exponent", "crosskey", "would both be named 'site__truck__empty__v1e06'",
+# 1e6 and 1.0000001e6 m/s would both be named ..._v1e06, but a speed from Mach 0.5 is refused first
+entry("sweep_speed_exponent", "crosskey", "is Mach 17493.87 of the Rayleigh speed",
       _study(top={"sweep": {**copy.deepcopy(_SWEEP), "speeds": [1e6, 1.0000001e6]}}))
 entry("sweep_distance_inside_patch", "crosskey",
       "sweep.distances: 0.1 m is inside the contact patch of site 'site' (radius 0.178 m)",

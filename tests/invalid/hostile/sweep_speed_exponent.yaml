@@ -1,4 +1,4 @@
-# expect: would both be named 'site__truck__empty__v1e06'
+# expect: is Mach 17493.87 of the Rayleigh speed
 # class: crosskey
 study: hostile
 cases:
