@@ -63,12 +63,12 @@ def dry_run(cfg, workdir, profile=None):
     if profile is not None:
         cmd = [sys.executable, "-m", "cProfile", "-o", str(profile), *cmd]
     t0 = time.perf_counter()
-    run = subprocess.run(cmd, capture_output=True, text=True)
+    run = subprocess.run(cmd, capture_output=True, text=True, check=False)
     seconds = time.perf_counter() - t0
     if run.returncode != 0:
         raise SystemExit(f"snakemake -n failed:\n{run.stderr[-3000:]}")
     text = run.stdout + run.stderr
-    total = re.search(r"^total\s+(\d+)", text, re.M)
+    total = re.search(r"^total\s+(\d+)", text, re.MULTILINE)
     return seconds, int(total.group(1)) if total else None
 
 

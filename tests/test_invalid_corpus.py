@@ -108,7 +108,7 @@ def test_hostile_input_is_rejected_with_file_key_and_reason(path):
 def _snakemake_stops(cfg, tmp_path, *args):
     run = subprocess.run([shutil.which("snakemake"), *args, "--snakefile", str(ROOT / "Snakefile"),
                           "--directory", str(tmp_path), "--configfile", str(cfg)],
-                         capture_output=True, text=True, timeout=300)
+                         capture_output=True, text=True, timeout=300, check=False)
     assert run.returncode != 0
     assert not (tmp_path / "results").exists() and not (tmp_path / "logs").exists()
     return run

@@ -492,7 +492,7 @@ def _cross_key_checks(case, fail):
             fail("passage.field_band", f"upper edge {hi} Hz exceeds the passage's Nyquist frequency "
                  f"speed/(2 dx) = {nyquist:.1f} Hz")
         # the field keeps the record's rfft lines k df (k >= 1, below the Nyquist line) in the band
-        n = int(round(pas["length"] / pas["dx"]))
+        n = round(pas["length"] / pas["dx"])
         df = case["speed"] / (n * pas["dx"])
         k_lo, k_hi = max(1, math.ceil(lo / df - 1e-9)), min((n - 1) // 2, math.floor(hi / df + 1e-9))
         if k_lo > k_hi:
