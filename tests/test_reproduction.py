@@ -41,3 +41,18 @@ def test_reproduction_numbers_and_claims_unchanged(reproduction):
     assert len(got["datasets"]) == len(ref["datasets"]) > 0
     diffs = differences(got, ref)
     assert not diffs, "the paper reproduction changed:\n" + "\n".join(diffs[:40])
+
+
+from tests.test_cf import _check, cfchecks  # noqa: E402,F401  (the checker fixture)
+
+
+def test_every_reproduction_file_passes_the_cf_checker(reproduction, cfchecks):  # noqa: F811
+    """Every netCDF file of the paper reproduction passes cfchecker (newest CF it knows) with no error."""
+    files = sorted((reproduction / "results" / "paper").rglob("*.nc"))
+    assert len(files) >= 17
+    problems = {}
+    for path in files:
+        _, found = _check(cfchecks, path)
+        if found["FATAL"] or found["ERROR"]:
+            problems[path.relative_to(reproduction).as_posix()] = found["FATAL"] + found["ERROR"]
+    assert not problems, problems
