@@ -22,13 +22,6 @@ CORPUS = sorted(INVALID.glob("*.yaml"))
 HOSTILE_DIR = INVALID / "hostile"
 HOSTILE = sorted(HOSTILE_DIR.glob("*.yaml"))
 
-#: Data-file entries whose words ("directory", "not a regular file") await the clearer messages
-#: of ``_check_data_files`` being written on another branch; until then they are rejected
-#: ("not found") but without those words, and the word check is an expected failure.
-PENDING_DATA_FILE_MESSAGES = {"seismic_file_is_directory", "oedometer_file_is_directory",
-                              "seismic_file_is_device", "oedometer_file_is_device", "seismic_file_empty_name"}
-
-
 def _header(path):
     """The ``# key: value`` lines at the top of a corpus file (bytes: one file is not UTF-8)."""
     out = {}
@@ -99,9 +92,6 @@ def test_hostile_input_is_rejected_with_file_key_and_reason(path):
     msg = str(exc.value)
     assert msg.startswith(f"{path}: "), msg
     found = _contains_in_order(msg, _expected(path), len(str(path)))
-    if not found and path.stem in PENDING_DATA_FILE_MESSAGES:
-        pytest.xfail(f"rejected ({msg.split(': ', 2)[-1]}), but the words {_expected(path)!r} await the "
-                     "data-file messages of _check_data_files")
     assert found, f"expected {_expected(path)!r} in:\n{msg}"
 
 
