@@ -587,6 +587,92 @@ def _rfft_weights(N):
 _RULE_CODES = {"ratchet": 0, "symmetric": 1, "loading": 2}
 
 
+def _law_step(law, rule, h, tau_f, W_law, max_iterations=8):
+    r"""The per-step compaction increment of the lumped law, as a function ``solve(F0, Fn, K, rF)``.
+
+    ``F0`` the step-end force without this step's increment, ``Fn`` the step-start force,
+    ``K`` the effective stiffness between increment and force over the step, ``rF`` the
+    filtered force rate [N, N, N/m, N/s]; returns the increment Delta [m] solving
+
+    .. math:: \Delta = h^{1-m}\,|\Delta F|^m\,\bar b,\qquad \Delta F = \Delta F_0 - K\Delta
+
+    (see :func:`_march`). ``W_law`` is the static load in the law's force (0 for the
+    dynamic force alone) [N].
+    """
+    code = _RULE_CODES[rule]
+    m = law.m
+    coef = law.coefficient_scalar
+    anti = law.antiderivative_scalar
+    Wl = W_law
+    positive = code != 1
+    hm = h ** (1.0 - m)
+    tiny = 1e-300
+
+    def increment(bm, v, scale):
+        # compaction increment for a law coefficient bm held over the step (branch rule)
+        if positive and bm <= 0.0:
+            return 0.0
+        if code == 2 and v <= 0.0:
+            return 0.0
+        if m == 0.0:  # |dF/dt|^0 = 1: the rate b, whatever the force does
+            return bm * scale
+        d = v - closure_rate(v, bm * scale, m)
+        return 0.0 if positive and d < 0.0 else d
+
+    def solve(F0, Fn, K, rF):
+        v = (F0 - Fn + tau_f * rF) / K
+        scale = (h / (tau_f + h) ** m if tau_f > 0.0 else hm) * K**m
+        Fa = Wl + Fn
+        Ja = anti(Fa) if Fa > 0.0 or not positive else 0.0
+
+        def mean_b(d):
+            # exact mean of b along the step's force ramp Fa -> Fb
+            Fb = Wl + F0 - K * d
+            dF = Fb - Fa
+            if abs(dF) <= 1e-9 * (abs(Fa) + abs(Fb)):
+                bm = coef(0.5 * (Fa + Fb))
+                return max(bm, 0.0) if positive else bm
+            if positive and Fb <= 0.0:
+                return -Ja / dF
+            return (anti(Fb) - Ja) / dF
+
+        # g(d) = d - increment(mean_b(d)) is increasing for b increasing in F: bracket
+        # [0, increment(mean_b(0))], Illinois (regula falsi) to a relative 1e-10
+        d_hi = increment(mean_b(0.0), v, scale)
+        d = d_hi
+        if d_hi > 1e-18 and code != 1:
+            da, ga = 0.0, -d_hi
+            db = d_hi
+            gb = db - increment(mean_b(db), v, scale)
+            side = 0
+            for it in range(max_iterations * 4):
+                if abs(gb) <= 1e-12 * db:
+                    break
+                dc = db - gb * (db - da) / (gb - ga)
+                gc = dc - increment(mean_b(dc), v, scale)
+                if gc * gb < 0.0:
+                    da, ga = db, gb
+                    side = 0
+                else:
+                    ga = 0.5 * ga if side == 1 else ga
+                    side = 1
+                step_ok = abs(dc - db) <= 1e-11 * abs(dc)
+                db, gb = dc, gc
+                if step_ok:
+                    break
+            d = db
+        elif code == 1:  # symmetric rule: plain fixed point on the ramp mean
+            for it in range(max_iterations):
+                dn = increment(mean_b(d), v, scale)
+                if abs(dn - d) <= 1e-10 * abs(dn) + tiny:
+                    d = dn
+                    break
+                d = dn
+        return d
+
+    return solve
+
+
 def _march(*, Fy, disc, sysm, h, law, rule, W, law_static, one_sided, patch, Np, cells,
            hardening, tau_f, s0, progress=None, max_iterations=8):
     r"""Step the coupled model over len(Fy) - 1 steps of h [s] (one pass).
@@ -630,14 +716,9 @@ def _march(*, Fy, disc, sysm, h, law, rule, W, law_static, one_sided, patch, Np,
     Fn = F0_
     rF = 0.0
     nonlin = law is not None
-    code = _RULE_CODES[rule]
-    m = law.m if nonlin else 0.0
     if nonlin:
-        coef = law.coefficient_scalar
-        anti = law.antiderivative_scalar
-    Wl = W if law_static else 0.0
+        solve = _law_step(law, rule, h, tau_f, W if law_static else 0.0, max_iterations)
     harden = hardening is not None
-    positive = code != 1
     if patch:
         wts = np.ones(Np + 1)
         wts[0] = wts[-1] = 0.5
@@ -646,21 +727,8 @@ def _march(*, Fy, disc, sysm, h, law, rule, W, law_static, one_sided, patch, Np,
             set_sum = float(cells[:Np].sum())
             D = [0.0]  # cumulative Delta before each step
     g_plain = (Np - 0.5) / Np if patch else 1.0
-    hm = h ** (1.0 - m)
     next_report = 0
     step_report = max(1, M // 100)
-    tiny = 1e-300
-
-    def increment(bm, v, scale):
-        # compaction increment for a law coefficient bm held over the step (branch rule)
-        if positive and bm <= 0.0:
-            return 0.0
-        if code == 2 and v <= 0.0:
-            return 0.0
-        if m == 0.0:  # |dF/dt|^0 = 1: the rate b, whatever the force does
-            return bm * scale
-        d = v - closure_rate(v, bm * scale, m)
-        return 0.0 if positive and d < 0.0 else d
 
     for i in range(M):
         if progress is not None and i >= next_report:
@@ -686,55 +754,7 @@ def _march(*, Fy, disc, sysm, h, law, rule, W, law_static, one_sided, patch, Np,
         delta = 0.0
         if nonlin and gw > 0.0 and not (one_sided and W + F0 <= 0.0):
             K = keff * gw
-            v = (F0 - Fn + tau_f * rF) / K
-            scale = (h / (tau_f + h) ** m if tau_f > 0.0 else hm) * K**m
-            Fa = Wl + Fn
-            Ja = anti(Fa) if Fa > 0.0 or not positive else 0.0
-
-            def mean_b(d):
-                # exact mean of b along the step's force ramp Fa -> Fb
-                Fb = Wl + F0 - K * d
-                dF = Fb - Fa
-                if abs(dF) <= 1e-9 * (abs(Fa) + abs(Fb)):
-                    bm = coef(0.5 * (Fa + Fb))
-                    return max(bm, 0.0) if positive else bm
-                if positive and Fb <= 0.0:
-                    return -Ja / dF
-                return (anti(Fb) - Ja) / dF
-
-            # g(d) = d - increment(mean_b(d)) is increasing for b increasing in F: bracket
-            # [0, increment(mean_b(0))], Illinois (regula falsi) to a relative 1e-10
-            d_hi = increment(mean_b(0.0), v, scale)
-            d = d_hi
-            if d_hi > 1e-18 and code != 1:
-                da, ga = 0.0, -d_hi
-                db = d_hi
-                gb = db - increment(mean_b(db), v, scale)
-                side = 0
-                for it in range(max_iterations * 4):
-                    if abs(gb) <= 1e-12 * db:
-                        break
-                    dc = db - gb * (db - da) / (gb - ga)
-                    gc = dc - increment(mean_b(dc), v, scale)
-                    if gc * gb < 0.0:
-                        da, ga = db, gb
-                        side = 0
-                    else:
-                        ga = 0.5 * ga if side == 1 else ga
-                        side = 1
-                    step_ok = abs(dc - db) <= 1e-11 * abs(dc)
-                    db, gb = dc, gc
-                    if step_ok:
-                        break
-                d = db
-            elif code == 1:  # symmetric rule: plain fixed point on the ramp mean
-                for it in range(max_iterations):
-                    dn = increment(mean_b(d), v, scale)
-                    if abs(dn - d) <= 1e-10 * abs(dn) + tiny:
-                        d = dn
-                        break
-                    d = dn
-            delta = d
+            delta = solve(F0, Fn, K, rF)
             if one_sided and W + F0 - K * delta < 0.0:
                 delta = max(0.0, (W + F0) / K)  # compaction stops where the contact unloads
         if patch:
