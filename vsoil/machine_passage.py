@@ -41,12 +41,13 @@ radius, or whose position is not a whole number of cells from the reference whee
 fractional cells at its patch edges (the exact time average over the step of a sharp
 patch moving one cell, and the exact overlap at the step's end: for cells aligned with the
 patch they are the quarter car's trapezoidal weights 1/2, 1, ..., 1, 1/2). Per step and
-wheel (front to rear) the scalar compaction increment is solved implicitly
+wheel the scalar compaction increment is solved implicitly
 (:func:`vsoil.passage._law_step`) on the wheel's own effective stiffness; the
 wheel-to-wheel terms of the one-step stiffness (through the body, :math:`O(h^4)` relative
-to the diagonal, reported in ``info["step_coupling"]``) are taken with the increments of
-the wheels already solved in the step (one Gauss-Seidel sweep); the state update is exact
-for the increments and gaps found. No energy balance is computed for the machine.
+to the diagonal, reported in ``info["step_coupling"]``) are taken with the other wheels'
+sinkage before the step's increments (a Jacobi step: the order of the wheels does not
+matter); the step-end forces and the state update are exact for the increments and gaps
+found. No energy balance is computed for the machine.
 
 Conventions as in :mod:`vsoil.passage`: heights and vehicle displacements positive up,
 soil displacement, sinkage, rut and the compaction positive down, the contact force F the
@@ -200,12 +201,14 @@ class _MachineSystem:
 
     def transfer(self, omega):
         """(H_z [K, n, nw], H_F [K, nw, nw]) per unit input at omega [rad/s] (periodic steady state)."""
-        lam, V = np.linalg.eig(self.A)
-        bb = np.linalg.solve(V, self.B.astype(complex))
+        # (i omega I - A) H_z = B solved directly, in blocks of frequencies (the eigenvectors of
+        # A are ill-conditioned for a symmetric machine: cond ~ 1e10 with roll)
         s = 1j * np.asarray(omega, float)
-        Hz = np.einsum("im,kmj->kij", V, bb[None, :, :] / (s[:, None, None] - lam[None, :, None]))
-        if np.any(s == 0):
-            Hz[s == 0] = self.static_gain
+        Hz = np.empty((s.size, self.n, self.nw), complex)
+        eye = np.eye(self.n)
+        for k in range(0, s.size, 256):
+            blk = s[k:k + 256]
+            Hz[k:k + 256] = np.linalg.solve(blk[:, None, None] * eye[None] - self.A[None], self.B[None] + 0j)
         HF = np.einsum("wi,kij->kwj", self.CF, Hz) + np.diag(self.DF)[None]
         return Hz, HF
 
@@ -332,7 +335,8 @@ def _per_wheel(name, value, n, kind):
 def simulate_machine_passage(profile, *, machine, soil, speed, rheology=None, nonlinear=True,
                              rule="ratchet", law_order="full", contact="one_sided",
                              static_load="dynamic_only", hardening=False, compactability=None,
-                             second_profile=None, wheel_loads=None, fits=None, law=None, warmup=None,
+                             second_profile=None, input_gain=None, wheel_loads=None, fits=None, law=None,
+                             warmup=None,
                              steps_per_patch=None, max_step=5.0e-4, rate_filter=None, progress=None):
     r"""Passage of a whole machine over a seeded profile on a compacting soil (time stepping).
 
@@ -387,6 +391,11 @@ def simulate_machine_passage(profile, *, machine, soil, speed, rheology=None, no
     second_profile : RoughnessProfile, optional
         Roughness of the second track (y < 0), same dx and length as ``profile``; default
         the first track's profile (identical tracks). Refused for a one-track machine.
+    input_gain : array_like, optional
+        Real gain per wheel on each rfft line of its track's profile, shape (wheels,
+        N // 2 + 1) [-], e.g. the contact-filter ratio sqrt(S_YY(r_w) / S_YY(r_profile)) of
+        eq (35) for a wheel of another radius than the profile's (as
+        :func:`vsoil.machine.solve` scales its inputs); default 1.
     wheel_loads : array_like, optional
         Static wheel loads W_w [N]; default :meth:`vsoil.machine.Machine.static_wheel_loads`.
     fits : sequence of RationalStiffness, optional
@@ -418,7 +427,7 @@ def simulate_machine_passage(profile, *, machine, soil, speed, rheology=None, no
     ------
     ValueError
         Not a Machine or a RoughnessProfile, a second profile that does not match or is not
-        needed, non-positive speed, unknown options, missing rheology, hardening without
+        needed, a bad ``input_gain``, non-positive speed, unknown options, missing rheology, hardening without
         compactability, infinite stiffness or zero unsprung mass, bad ``wheel_loads``,
         ``fits``, ``steps_per_patch``, ``rate_filter`` or ``warmup``.
     """
@@ -501,6 +510,12 @@ def simulate_machine_passage(profile, *, machine, soil, speed, rheology=None, no
     omega_0 = 2.0 * np.pi / (N * dt_out)
     omega = omega_0 * np.arange(Yk.shape[1])
     Yw = Yk * np.exp(1j * omega[None, :] * d[:, None] / V)
+    if input_gain is not None:
+        gain = np.asarray(input_gain, float)
+        if gain.shape != Yw.shape or not np.all(np.isfinite(gain)) or np.any(gain < 0):
+            raise ValueError(f"input_gain must be finite gains >= 0 of shape {Yw.shape} (wheels, N // 2 + 1), "
+                             f"got shape {gain.shape}")
+        Yw = Yw * gain
     Hz, HF = sysm.transfer(omega)
     cy = _rfft_weights(N)[None, :] * Yw
     F_coef = np.einsum("kwj,jk->kw", HF, cy)
@@ -562,7 +577,7 @@ def simulate_machine_passage(profile, *, machine, soil, speed, rheology=None, no
     step_keff = run["Keff"]
     diag = np.abs(np.diag(step_keff))
     off = np.abs(step_keff - np.diag(np.diag(step_keff)))
-    info = dict(method="exact FOH stepping + per-step closure per wheel (Gauss-Seidel over the wheels)",
+    info = dict(method="exact FOH stepping + per-step closure per wheel (Jacobi over the wheels)",
                 steps=int(M), step_s=h, steps_per_patch=Np, reference_radius_m=r_ref,
                 cells_per_patch=[float(L) for _, _, _, L in wins], warmup_s=warmup,
                 rule=rule if nonlinear else "none", law_order=law_order if nonlinear else "none",
@@ -588,6 +603,32 @@ def simulate_machine_passage(profile, *, machine, soil, speed, rheology=None, no
         nonlinear=bool(nonlinear), info=info)
 
 
+def _gaps(Fnew, W, K, Keff):
+    """Gaps g >= 0 [m] of the wheels that would pull (W + F < 0), all at once (a small linear
+    complementarity problem by active sets): K_AA g_A = -(W + F)_A, F_A = -W_A."""
+    nw = len(W)
+    active = [w for w in range(nw) if W[w] + Fnew[w] < 0.0]
+    for _ in range(nw + 1):
+        if len(active) == 1:
+            w = active[0]
+            gA = np.array([-(W[w] + Fnew[w]) / K[w][w]])
+        else:
+            gA = np.linalg.solve(Keff[np.ix_(active, active)], [-(W[w] + Fnew[w]) for w in active])
+        F = [Fnew[j] + sum(K[j][a] * g for a, g in zip(active, gA)) for j in range(nw)]
+        keep = [a for a, g in zip(active, gA) if g > 0.0]
+        more = [j for j in range(nw) if j not in active and W[j] + F[j] < 0.0]
+        if len(keep) == len(active) and not more:
+            break
+        active = sorted(keep + more)
+        if not active:
+            return [0.0] * nw, Fnew
+    gap = [0.0] * nw
+    for a, g in zip(active, gA):
+        gap[a] = float(g)
+        F[a] = -W[a]
+    return gap, F
+
+
 def _march(*, Fy, disc, sysm, h, laws, rule, W, law_static, one_sided, wins, cells, track, hards,
            tau_f, after, progress=None):
     """Step the machine over len(Fy) - 1 steps of h [s]; ``cells`` (one array per track) and
@@ -611,6 +652,7 @@ def _march(*, Fy, disc, sysm, h, laws, rule, W, law_static, one_sided, wins, cel
     Fn = [float(v) for v in F]
     rF = [0.0] * nw
     sv = [0.0] * nw
+    s_pre = [0.0] * nw
     znew = np.empty(n)
     next_report, step_report = 0, max(1, M // 100)
     views = [(cells[track[w]], k0, ws, we) for w, (k0, ws, we, _) in enumerate(wins)]
@@ -622,16 +664,17 @@ def _march(*, Fy, disc, sysm, h, laws, rule, W, law_static, one_sided, wins, cel
         Fk = Fy[i + 1] + crow @ zx
         for w in range(nw):
             c, k0, ws, we = views[w]
-            sv[w] = float(we @ c[k0 + i:k0 + i + ws.size])
+            s_pre[w] = float(we @ c[k0 + i:k0 + i + ws.size])
+        # every wheel's law sees the others' sinkage before the step's increments (Jacobi: the
+        # order of the wheels does not matter); the step-end forces take them all
+        F0s = [float(Fk[w]) - sum(K[w][j] * s_pre[j] for j in range(nw)) for w in range(nw)]
         for w in range(nw):
             c, k0, ws, we = views[w]
             blk = c[k0 + i:k0 + i + ws.size]
-            S0 = float(we @ blk)
-            sv[w] = S0
             hard = hards[w]
             gw = float((hard.factor(blk) * ws * we).sum()) if hard is not None else float(ws @ we)
             Kw = K[w]
-            F0 = float(Fk[w]) - sum(Kw[j] * sv[j] for j in range(nw))
+            F0 = F0s[w]
             delta = 0.0
             if solves[w] is not None and gw > 0.0 and not (one_sided and Wf[w] + F0 <= 0.0):
                 Kd = Kw[w] * gw
@@ -644,14 +687,8 @@ def _march(*, Fy, disc, sysm, h, laws, rule, W, law_static, one_sided, wins, cel
             after[w, k0 + i] = c[k0 + i]
         Fnew = [float(Fk[w]) - sum(K[w][j] * sv[j] for j in range(nw)) for w in range(nw)]
         gap = [0.0] * nw
-        if one_sided:
-            for w in range(nw):
-                if Wf[w] + Fnew[w] < 0.0:
-                    g = -(Wf[w] + Fnew[w]) / K[w][w]
-                    gap[w] = g
-                    for j in range(nw):
-                        Fnew[j] += K[j][w] * g
-                    Fnew[w] = -Wf[w]
+        if one_sided and any(Wf[w] + Fnew[w] < 0.0 for w in range(nw)):
+            gap, Fnew = _gaps(Fnew, Wf, K, Keff)
         u = np.array([-sv[w] + gap[w] for w in range(nw)])
         zx[n + nw:] = u
         Mstep.dot(zx, out=znew)
