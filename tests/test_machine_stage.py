@@ -129,10 +129,19 @@ def test_machine_case_refuses_the_quarter_car_blocks(ref_case):
     both["vehicle"], both["contact_radius"] = ref_case["vehicle"], 0.178
     with pytest.raises(ConfigError, match=r"case\.machine: give either vehicle"):
         validate_case(both)
+    # a machine case takes a passage block (the time-domain machine passage) and, with it, a rheology
     passage = _machine_case(ref_case, _tractor())
     passage["passage"] = {"length": 50.0}
-    with pytest.raises(ConfigError, match=r"case\.passage: is not available for a machine case"):
+    assert validate_case(passage)["passage"]["length"] == 50.0
+    passage["rheology"] = dict(ref_case["rheology"])
+    validate_case(passage)
+    passage["passage"]["passes"] = 2
+    with pytest.raises(ConfigError, match=r"case\.passage\.passes: the machine passage drives the machine once"):
         validate_case(passage)
+    rheology_only = _machine_case(ref_case, _tractor())
+    rheology_only["rheology"] = dict(ref_case["rheology"])
+    with pytest.raises(ConfigError, match=r"case\.rheology: has no effect in a machine case without a passage"):
+        validate_case(rheology_only)
     neither = _machine_case(ref_case, _tractor())
     del neither["machine"]
     with pytest.raises(ConfigError, match="'vehicle' is a required property"):

@@ -1,8 +1,9 @@
 # A two-axle tractor on the paper's reference clay (REF-CLAY soil and roughness, config/config.yaml):
 # the whole machine (vsoil.machine, docs/machine.md) instead of the quarter car.
 #   snakemake -j2 --configfile config/sites/two_axle.yaml
-# A machine case runs the soil characterization and the machine stage only
-# (results/two_axle/tractor/machine.nc, reports/two_axle/tractor/machine.png).
+# A machine case runs the soil characterization, the machine stage
+# (results/two_axle/tractor/machine.nc, reports/two_axle/tractor/machine.png) and, with its passage
+# block, the time-domain machine passage (machine_passage.nc, machine_passage.png: the rut after each axle).
 study: two_axle
 description: >
   A two-axle, four-wheel tractor (about 6.4 t) at 20 km/h on the very soft Ledsgard clay of the
@@ -53,3 +54,10 @@ cases:
       n_filtered: 5.0
     frequency: {min: 0.1, max: 1000.0, points: 2000}
     sinkage_band: [0.1, 150.0]   # Hz
+    rheology: {a: 1.716e-5, B: 1.716e-5, m: 0.5}   # = ref_clay's (App. A): the machine passage compacts
+    passage:                     # time-domain machine passage (vsoil.machine_passage, docs/machine.md)
+      length: 50.0               # m
+      dx: 0.02                   # m (278 Hz at 20 km/h)
+      seed: 2008
+      static_load: hardening     # W + F in the law, bounded by the Proctor maximum (eq 1)
+      steps_per_patch: 40        # steps per front-patch passage time 2r/V (h = 1.65 ms)

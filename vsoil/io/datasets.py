@@ -1109,3 +1109,86 @@ def layered_dataset(stage, case):
 
 # The docstrings' {key} lines are shared entries (vsoil._docstrings), filled in here.
 expand_module(globals(), _DOCS)
+
+
+def machine_passage_dataset(result, case):
+    """Pack a time-domain machine passage into an ``xarray.Dataset``.
+
+    Coordinates ``time`` [s], ``path_x`` [m], ``wheel`` (names) and ``track`` (0: y >= 0,
+    1: y < 0); per wheel and time the contact force, the contact load W + F,
+    the sinkage, gap, lift-off flag, roughness, unsprung and soil displacement and the wheel's
+    position; the body's ``body_<dof>`` displacements and accelerations (bounce [m], pitch and
+    roll [rad]), the driver's-seat acceleration and its
+    ISO 2631-1 a_w; the rut of each track after each wheel (``rut_after_wheel`` on (wheel,
+    path_x)) and after the machine (``rut`` on (track, path_x)) with their mean and largest
+    values; the wheel data; the model options and run statistics as attributes.
+
+    Parameters
+    ----------
+    result : vsoil.machine_passage.MachinePassageResult
+        Result of :func:`vsoil.machine_passage.simulate_machine_passage`.
+    case : mapping
+        Validated machine case, recorded in the attributes; ``result.info["wheel_names"]``
+        (set by :func:`vsoil.study.machine_passage.run_machine_passage`) names the wheels.
+
+    Returns
+    -------
+    xarray.Dataset
+        Time histories per wheel and of the body, the ruts and the ride value.
+    """
+    import json
+
+    r = result
+    nw = r.contact_force.shape[0]
+    names = list(r.info.get("wheel_names", [f"wheel_{k}" for k in range(nw)]))
+    coords = {
+        "time": xr.Variable(("time",), r.time, {"units": "s", "long_name": "time (the front wheel at x = 0 at t = 0)"}),
+        "path_x": xr.Variable(("path_x",), r.path_x, {"units": "m", "long_name": "distance along the path"}),
+        "wheel": ("wheel", np.array(names, dtype=object), {"long_name": "wheel of the machine"}),
+        "track": ("track", np.arange(r.rut.shape[0]), {"units": "1", "long_name": "track (0: y >= 0, 1: y < 0)"}),
+    }
+    wt = ("wheel", "time")
+    W = np.asarray(r.wheel_load, float)
+    data = {
+        "contact_force": (wt, r.contact_force, {"units": "N", "long_name": "dynamic contact force, compression positive"}),
+        "contact_load": (wt, W[:, None] + r.contact_force, {"units": "N", "long_name": "contact load W + F (>= 0 one-sided)"}),
+        "sinkage": (wt, r.sinkage, {"units": "m", "positive": "down",
+                                    "long_name": "compaction sinkage, patch average of the track's settlement"}),
+        "gap": (wt, r.gap, {"units": "m", "long_name": "tyre-ground gap (> 0: lifted off)"}),
+        "liftoff": (wt, r.liftoff.astype(float), {"units": "1", "long_name": "1 where the tyre is lifted off"}),
+        "roughness": (wt, r.roughness, {"units": "m", "positive": "up", "long_name": "roughness height under the wheel"}),
+        "unsprung_displacement": (wt, r.unsprung_displacement, {"units": "m", "positive": "up",
+                                                                "long_name": "unsprung-mass displacement"}),
+        "soil_displacement": (wt, r.soil_displacement, {"units": "m", "positive": "down",
+                                                        "long_name": "soil displacement under the tyre w_hs + s"}),
+        "wheel_position": (wt, r.wheel_position, {"units": "m", "long_name": "wheel position along the path"}),
+        "driver_acceleration": (("time",), r.driver_acceleration, {"units": "m s-2", "positive": "up",
+                                                                   "long_name": "vertical acceleration at the driver's seat"}),
+        "a_w": ((), float(r.a_w), {"units": "m s-2", "long_name": "ISO 2631-1 Wk-weighted rms acceleration at the driver's seat"}),
+        "rut_after_wheel": (("wheel", "path_x"), r.rut_after_wheel, {
+            "units": "m", "positive": "down", "long_name": "settlement of the wheel's track just after the wheel has passed"}),
+        "rut": (("track", "path_x"), r.rut, {"units": "m", "positive": "down",
+                                             "long_name": "settlement (rut depth) of the track after the whole machine"}),
+        "rut_mean": (("track",), r.rut.mean(axis=1), {"units": "m", "long_name": "mean rut depth after the machine"}),
+        "rut_max": (("track",), r.rut.max(axis=1), {"units": "m", "long_name": "largest rut depth after the machine"}),
+        "rut_after_wheel_mean": (("wheel",), r.rut_after_wheel.mean(axis=1), {
+            "units": "m", "long_name": "mean settlement of the wheel's track just after the wheel"}),
+        "wheel_track": (("wheel",), np.asarray(r.wheel_track, float), {"units": "1", "long_name": "track of the wheel"}),
+        "contact_radius": (("wheel",), np.asarray(r.radius, float), {"units": "m", "long_name": "contact radius"}),
+        "wheel_load": (("wheel",), W, {"units": "N", "long_name": "static wheel load"}),
+        "liftoff_fraction_time": (("wheel",), np.asarray(r.info.get("liftoff_fraction_time", np.zeros(nw)), float), {
+            "units": "1", "long_name": "fraction of the record with the tyre lifted off"}),
+    }
+    units = {"bounce": ("m", "m s-2", "positive up"), "pitch": ("rad", "rad s-2", "nose up"),
+             "roll": ("rad", "rad s-2", "left side up")}
+    for k, dof in enumerate(r.body_dofs):
+        u, ua, sense = units[dof]
+        data[f"body_{dof}"] = (("time",), r.body_displacement[k], {"units": u, "long_name": f"body {dof}, {sense}"})
+        data[f"body_{dof}_acceleration"] = (("time",), r.body_acceleration[k],
+                                            {"units": ua, "long_name": f"body {dof} acceleration, {sense}"})
+    attrs = _base_attrs(case, "time-domain machine passage")
+    attrs.update(nonlinear=int(bool(r.nonlinear)), speed=float(r.speed), ground_cross_coupling="none",
+                 sign_convention="heights, vehicle displacements up; soil displacement, sinkage, rut down; "
+                                 "contact force compression positive",
+                 info=json.dumps(r.info, sort_keys=True, default=str))
+    return xr.Dataset(data, coords=coords, attrs=attrs)

@@ -458,9 +458,15 @@ def validity_warnings(case):
         out.append(f"soil.c_p: Poisson's ratio {nu:.4f} > {NU_WARN}: the disk receptance is verified "
                    f"(fast vs contour quadrature) only up to nu = {NU_WARN}")
     if "passage" in case:
-        samples = 2.0 * case["contact_radius"] / case["passage"]["dx"]
+        if "machine" in case:  # the smallest patch of the machine
+            from .machine import machine_from_case
+
+            radius = float(machine_from_case(case)[0].radii().min())
+        else:
+            radius = case["contact_radius"]
+        samples = 2.0 * radius / case["passage"]["dx"]
         if samples < PATCH_SAMPLES_WARN:
-            out.append(f"passage.dx: the contact patch 2r = {2 * case['contact_radius']:g} m spans only "
+            out.append(f"passage.dx: the contact patch 2r = {2 * radius:g} m spans only "
                        f"{samples:.1f} samples; the rut profile is not resolved")
     return out
 
@@ -509,8 +515,8 @@ def _physics_checks(case, where, prefix):
         if duration < 2.0:
             fail("passage.length", f"{case['passage']['length']} m at {case['speed']} m/s lasts "
                  f"{duration:.2f} s; the ISO 2631-1 ride measures need at least 2 s")
-        if veh["model"] != "quarter_car":
-            fail("passage", "the time-domain passage needs vehicle.model quarter_car")
+        if veh["model"] not in ("quarter_car", "machine"):
+            fail("passage", "the time-domain passage needs vehicle.model quarter_car (or a machine: block)")
         rate = case["speed"] / case["passage"]["dx"]
         if rate < 250.0:
             fail("passage.dx", f"{case['passage']['dx']} m at {case['speed']} m/s samples at {rate:.0f} Hz; "

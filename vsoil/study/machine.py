@@ -31,8 +31,14 @@ from .stages import characterize_case
 #: (e.g. every axle on one side of the centre of mass).
 STATICS_TOLERANCE = 1e-9
 
-#: Case blocks that need the quarter car (their stages are not run for a machine case).
-QUARTER_CAR_ONLY = ("passage", "rheology")
+#: Case blocks that need the quarter car (their stages are not run for a machine case). A machine
+#: case may have ``passage`` (the time-domain machine passage, :mod:`vsoil.study.machine_passage`)
+#: and ``rheology`` (its compaction law) instead.
+QUARTER_CAR_ONLY = ()
+
+#: Keys of the ``passage`` block that the machine passage does not use (the wayside field, the
+#: seed spread, the multi-pass curve and the passes are quarter-car stages).
+MACHINE_PASSAGE_UNUSED = ("passes", "spread_seeds", "pass_curve", "frames", "field_x", "field_y", "field_band")
 
 
 def _raise(key, reason):
@@ -206,6 +212,11 @@ def check_machine_case(case, fail):
         if key in case:
             fail(key, "is not available for a machine case: that stage solves the quarter car (vehicle:), "
                  "the machine stage is linear and frequency-domain")
+    if "rheology" in case and "passage" not in case:
+        fail("rheology", "has no effect in a machine case without a passage block (only the time-domain "
+             "machine passage compacts the soil)")
+    if "passage" in case and case["passage"].get("passes", 1) != 1:
+        fail("passage.passes", "the machine passage drives the machine once (its wheels are the passes)")
     if case.get("sinkage_convention", "per_hz") != "per_hz":
         fail("sinkage_convention", "the machine stage integrates the per-Hz PSD over f (per_hz) only")
     machine_from_case(case, fail)

@@ -226,7 +226,7 @@ _save_imports()
 
 NAME = STUDY["study"]
 CASES = STUDY["cases"]
-# whole-machine cases (`machine:` instead of `vehicle:`): only the machine stage (machine.smk);
+# whole-machine cases (`machine:` instead of `vehicle:`): only the machine stages (machine.smk);
 # the linear, wayside, passage and non-linear stages solve the quarter car of the other cases
 MACHINE_CASES = [c for c in CASES if "machine" in CASES[c]]
 LINEAR_CASES = [c for c in CASES if c not in MACHINE_CASES]
@@ -301,7 +301,8 @@ def rheology_output(wildcards):
     return [f"{RESULTS}/{wildcards.case}/rheology.nc"] if CASES[wildcards.case].get("rheology_tests") else []
 
 
-NONLINEAR_CASES = [c for c in CASES if "rheology" in CASES[c]]
+# (a machine case's rheology is the compaction law of its time-domain passage only)
+NONLINEAR_CASES = [c for c in CASES if "rheology" in CASES[c] and c not in MACHINE_CASES]
 # cases with a layered profile ensemble from their survey (soil.seismic_survey.inversion)
 SURVEY_CASES = [c for c in CASES if CASES[c].get("derived", {}).get("soil", {}).get("survey")]
 # cases on layered ground: a survey ensemble or soil.layers
@@ -311,7 +312,9 @@ LAYERED_CASES = [c for c in CASES if c in SURVEY_CASES or CASES[c]["soil"].get("
 def survey_records(wildcards):
     """The field records of a case's survey (absolute paths, resolved from the config's directory)."""
     return CASES[wildcards.case]["derived"]["soil"]["survey"]["files"]
-PASSAGE_CASES = [c for c in CASES if "passage" in CASES[c]]
+PASSAGE_CASES = [c for c in CASES if "passage" in CASES[c] and c not in MACHINE_CASES]
+# machine cases with a passage block: the time-domain machine passage (machine.smk)
+MACHINE_PASSAGE_CASES = [c for c in MACHINE_CASES if "passage" in CASES[c]]
 # cases with a multi-pass rut curve: a passage with rheology and pass_curve > 0
 MULTIPASS_CASES = [c for c in PASSAGE_CASES if "rheology" in CASES[c] and CASES[c]["passage"]["pass_curve"] > 0]
 # (case, kind) of every rheology and wayside figure; one job draws each list
@@ -350,6 +353,8 @@ def all_outputs():
         out += [f"{RESULTS}/{case}/machine.nc", f"{REPORTS}/{case}/machine.png"]
         if "inflation_sweep" in CASES[case]["machine"]:
             out.append(f"{REPORTS}/{case}/machine_pressure.png")
+        if case in MACHINE_PASSAGE_CASES:
+            out += [f"{RESULTS}/{case}/machine_passage.nc", f"{REPORTS}/{case}/machine_passage.png"]
     for case in SURVEY_CASES:
         out += [f"{RESULTS}/{case}/survey.nc", f"{REPORTS}/{case}/dispersion.png",
                 f"{REPORTS}/{case}/profile_ensemble.png"]

@@ -1,6 +1,7 @@
 # The whole machine (docs/machine.md): cases with a `machine:` block instead of the quarter car.
 # Linear, frequency domain: contact forces per wheel, body bounce/pitch(/roll), ISO 2631-1 a_w at the
 # driver's seat, z_rms per wheel. These cases have no linear, wayside or passage stage.
+# With a passage block, a machine case also has the time-domain machine passage (rule machine_passage).
 
 
 rule machine:
@@ -43,3 +44,27 @@ rule machine_pressure:
         "../envs/vsoil.yaml"
     script:
         "../scripts/machine_pressure.py"
+
+
+# machine cases with a passage block: the time-domain passage of the whole machine (the rear wheel
+# on the front's rut) -> the rut after each axle, the contact loads, the ride at the seat
+rule machine_passage:
+    input:
+        soil=f"{RESULTS}/{{case}}/soil.nc",
+        code=code("machine_passage.py"),
+    output:
+        data=f"{RESULTS}/{{case}}/machine_passage.nc",
+        figure=report(
+            f"{REPORTS}/{{case}}/machine_passage.png",
+            caption="../report/machine_passage.rst",
+            category="Whole machine",
+            subcategory="{case}",
+        ),
+    params:
+        case=case_json,
+    log:
+        f"logs/{NAME}/{{case}}/machine_passage.log",
+    conda:
+        "../envs/vsoil.yaml"
+    script:
+        "../scripts/machine_passage.py"

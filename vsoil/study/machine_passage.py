@@ -1,0 +1,177 @@
+"""The time-domain passage of a machine case: every wheel over the path, the rear on the front's rut.
+
+A machine case (``machine:`` block, :mod:`vsoil.study.machine`) with a ``passage`` block (the
+keys of the quarter-car passage, ``config/README.md``; ``passes`` must be 1, the wayside and
+multi-pass keys are not used) is turned into the objects of
+:func:`vsoil.machine_passage.simulate_machine_passage`: the machine and its static wheel
+loads (:func:`vsoil.study.machine.machine_from_case`), the soil (eqs 1-9), the seeded profile of
+the first track at the smallest contact radius (eqs 34-35) and, with two tracks, the second
+track's profile (``machine.track_coherence``: ``identical``, or ``isotropic``: the coherency
+gamma of :func:`vsoil.machine.isotropic_coherence` between the first track and an independent
+realization of seed + 1, rfft line by line), the per-wheel contact-filter gains of a wheel of
+another radius (as :func:`vsoil.machine.solve`), the rheology and the remaining-compactability
+closure of every wheel's own radius (eq 1).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from .. import machine as mc
+from ..compaction import proctor_hardening
+from ..linear import input_spectrum
+from ..machine_passage import simulate_machine_passage, track_of
+from ..roughness import roughness_realization
+from .config import validate_case
+from .machine import machine_from_case, wheel_names
+from .progress import progress_logger
+from .stages import characterize_case
+
+__all__ = ["machine_passage_inputs", "run_machine_passage", "rut_after_machine"]
+
+
+def _validated(case):
+    if not isinstance(case, dict):
+        raise ValueError(f"case must be a mapping, got {type(case).__name__}")
+    case = validate_case(case)
+    if "machine" not in case or "passage" not in case:
+        raise ValueError("the machine passage needs a machine case (machine:) with a passage block")
+    return case
+
+
+def _second_track(case, profile, p, radius):
+    """The second track's profile, or None (identical tracks)."""
+    spec = case["machine"]
+    if spec["track_coherence"] == "identical":
+        return None
+    other = roughness_realization(case["roughness"], length=p["length"], dx=p["dx"], seed=int(p["seed"]) + 1,
+                                  radius=radius)
+    k = np.arange(profile.height.size // 2 + 1) / profile.length  # cycle/m
+    gamma = np.ones_like(k)
+    gamma[1:] = mc.isotropic_coherence(k[1:], float(spec["track_width"]), float(case["roughness"]["n"]))
+    Y = gamma * np.fft.rfft(profile.height) + np.sqrt(np.clip(1.0 - gamma**2, 0.0, None)) * np.fft.rfft(other.height)
+    return dataclasses.replace(profile, height=np.fft.irfft(Y, n=profile.height.size), seed=int(p["seed"]) + 1)
+
+
+def _input_gain(case, machine, profile):
+    """sqrt(S_YY(r_w) / S_YY(r_ref)) of eq (35) on the profile's rfft lines, per wheel."""
+    radii = machine.radii()
+    r_ref = float(radii.min())
+    speed = float(case["speed"])
+    f = np.arange(1, profile.height.size // 2 + 1) * speed / profile.length
+    ref = input_spectrum(f, speed=speed, radius=r_ref, roughness_params=case["roughness"]).S_YY
+    gain = np.ones((radii.size, f.size + 1))
+    for w, r in enumerate(radii):
+        if r != r_ref:
+            S = input_spectrum(f, speed=speed, radius=float(r), roughness_params=case["roughness"]).S_YY
+            gain[w, 1:] = np.sqrt(S / ref)
+    return gain
+
+
+def machine_passage_inputs(case, *, length=None, seed=None):
+    """The keyword arguments of :func:`vsoil.machine_passage.simulate_machine_passage` for a case.
+
+    Parameters
+    ----------
+    case : mapping
+        A machine case with a ``passage`` block (validated here,
+        :class:`vsoil.study.config.ConfigError` on bad input).
+    length : float, optional
+        Path length [m]; default ``passage.length``.
+    seed : int, optional
+        Roughness seed; default ``passage.seed``.
+
+    Returns
+    -------
+    dict
+        ``profile``, ``second_profile``, ``machine``, ``soil``, ``speed`` [m/s],
+        ``wheel_loads`` [N], ``input_gain`` [-] and the model options (``rheology``,
+        ``nonlinear``, ``rule``, ``law_order``, ``contact``, ``static_load``, ``hardening``,
+        ``compactability``, ``steps_per_patch``).
+    """
+    case = _validated(case)
+    p = dict(case["passage"])
+    if length is not None:
+        p["length"] = float(length)
+    if seed is not None:
+        p["seed"] = int(seed)
+    machine, loads = machine_from_case(case)
+    r_ref = float(machine.radii().min())
+    profile = roughness_realization(case["roughness"], length=p["length"], dx=p["dx"], seed=p["seed"], radius=r_ref)
+    second = _second_track(case, profile, p, r_ref) if int(track_of(machine).max()) == 1 else None
+    rheo = case.get("rheology")
+    hard = p["static_load"] == "hardening"
+    soil = case["soil"]
+    m = float(rheo["m"]) if rheo is not None else 0.5
+    closures = [proctor_hardening(dry_unit_weight=soil["dry_unit_weight"], max_dry_unit_weight=soil["max_dry_unit_weight"],
+                                  radius=float(r), m=m, exponent=float(p["hardening_exponent"]))
+                for r in machine.radii()]
+    return dict(profile=profile, second_profile=second, machine=machine, soil=characterize_case(case),
+                speed=float(case["speed"]), wheel_loads=np.asarray(loads, float),
+                input_gain=_input_gain(case, machine, profile), rheology=rheo, nonlinear=rheo is not None,
+                rule=p["rule"], law_order=p["law"], contact=p["contact"],
+                static_load="included" if hard else "dynamic_only", hardening=hard,
+                compactability=closures if hard else None, steps_per_patch=p.get("steps_per_patch"))
+
+
+def run_machine_passage(case, *, length=None, seed=None, progress=True):
+    """The time-domain machine passage of a case (its ``machine`` and ``passage`` blocks).
+
+    Non-linear with the Keedwell rut when the case has ``rheology`` (linear otherwise):
+    :func:`vsoil.machine_passage.simulate_machine_passage` with the inputs of
+    :func:`machine_passage_inputs`.
+
+    Parameters
+    ----------
+    case : mapping
+        A machine case with a ``passage`` block (validated here).
+    length : float, optional
+        Path length [m]; default ``passage.length``.
+    seed : int, optional
+        Roughness seed; default ``passage.seed``.
+    progress : bool, optional
+        Log the integration's progress (:func:`vsoil.study.progress.progress_logger`).
+
+    Returns
+    -------
+    MachinePassageResult
+        The passage; ``info["wheel_names"]`` holds the wheel names of the case.
+    """
+    case = _validated(case)
+    kw = machine_passage_inputs(case, length=length, seed=seed)
+    result = simulate_machine_passage(kw.pop("profile"), **kw,
+                                      progress=progress_logger("machine passage") if progress else None)
+    result.info["wheel_names"] = wheel_names(case)
+    return result
+
+
+def rut_after_machine(case, *, length=None, seed=None):
+    """Mean and largest rut depth after the whole machine for a case, per track and overall.
+
+    Parameters
+    ----------
+    case : mapping
+        A machine case with a ``passage`` block (validated here); e.g. one tyre pressure of a
+        sweep over ``inflation_pressure``.
+    length : float, optional
+        Path length [m]; default ``passage.length``.
+    seed : int, optional
+        Roughness seed; default ``passage.seed``.
+
+    Returns
+    -------
+    dict
+        ``mean`` and ``max`` [m] over all tracks, ``mean_per_track``, ``max_per_track`` [m]
+        (lists, track 0 = y >= 0), ``mean_after_first_axle`` [m] (the rut the front wheels
+        leave, averaged over their tracks) and ``result`` (the
+        :class:`vsoil.machine_passage.MachinePassageResult`).
+    """
+    res = run_machine_passage(case, length=length, seed=seed, progress=False)
+    x = res.wheel_position[:, 0]
+    front = np.flatnonzero(x == x.max())
+    return dict(mean=float(res.rut.mean()), max=float(res.rut.max()),
+                mean_per_track=[float(v) for v in res.rut.mean(axis=1)],
+                max_per_track=[float(v) for v in res.rut.max(axis=1)],
+                mean_after_first_axle=float(res.rut_after_wheel[front].mean()), result=res)

@@ -1,0 +1,24 @@
+"""Time-domain passage of a whole machine (one case) -> machine_passage.nc, machine_passage.png."""
+
+import json
+import logging
+import time
+
+from vsoil.io.datasets import machine_passage_dataset, write_netcdf
+from vsoil.plots.linear import save
+from vsoil.plots.machine_passage import machine_passage_figure
+from vsoil.study.machine_passage import run_machine_passage
+
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
+case = json.loads(snakemake.params.case)
+t0 = time.perf_counter()
+r = run_machine_passage(case)
+logging.info("%s machine passage of %d wheels in %.1f s (%d steps): rut after the machine %s mm (mean per track), "
+             "after each wheel %s mm; a_w = %.3f m/s2; lift-off %s of the time",
+             "non-linear" if r.nonlinear else "linear", r.contact_force.shape[0], time.perf_counter() - t0,
+             r.info["steps"], ", ".join(f"{1e3 * v:.3g}" for v in r.rut.mean(axis=1)),
+             ", ".join(f"{1e3 * v:.3g}" for v in r.rut_after_wheel.mean(axis=1)), r.a_w,
+             ", ".join(f"{v:.2%}" for v in r.info["liftoff_fraction_time"]))
+ds = machine_passage_dataset(r, case)
+write_netcdf(ds, snakemake.output.data)
+save(machine_passage_figure(ds, title=snakemake.wildcards.case), snakemake.output.figure)
