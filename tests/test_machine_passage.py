@@ -132,7 +132,7 @@ def test_linear_passage_equals_the_frequency_domain_per_wheel_and_band(ref, soil
     N = prof.height.size
     f = np.arange(1, N // 2 + 1) * V / prof.length
     lossless = dataclasses.replace(soil, eta=np.zeros_like(np.asarray(soil.eta, float)))
-    fgrid = np.geomspace(0.2, 130.0, 3000)
+    fgrid = np.geomspace(0.2, 130.0, 1500)
     sol = solve(fgrid, machine=mach0, soil=lossless, speed=V, roughness_params=ref["roughness"],
                 sinkage_band=(0.5, 100.0), cross="none")
     p_in = _line_power(prof.height, N)
@@ -275,3 +275,33 @@ def test_bad_inputs_are_refused(ref, soil, fit, profile):
         simulate_machine_passage(profile, **{**kw, "machine": two_axle(suspension_stiffness=np.inf)})
     with pytest.raises(ValueError, match="unsprung_mass > 0"):
         simulate_machine_passage(profile, **{**kw, "machine": two_axle(unsprung_mass=0.0)})
+
+
+def test_machine_case_stage_dataset_and_rut_after_machine():
+    """config/sites/two_axle.yaml through the study layer: a short passage of the tractor, its dataset
+    (CF units on every variable) and the rut summary; the second track is the isotropic mix."""
+    from pathlib import Path
+
+    from vsoil.io.datasets import machine_passage_dataset
+    from vsoil.study.config import load_study
+    from vsoil.study.machine_passage import machine_passage_inputs, rut_after_machine
+
+    study = load_study(Path(__file__).resolve().parents[1] / "config" / "sites" / "two_axle.yaml")
+    case = copy.deepcopy(study["cases"]["tractor"])
+    case["passage"]["steps_per_patch"] = 8
+    kw = machine_passage_inputs(case, length=12.0)
+    assert kw["second_profile"] is not None and not np.allclose(kw["second_profile"].height, kw["profile"].height)
+    assert kw["hardening"] and len(kw["compactability"]) == 4
+    gain = kw["input_gain"]
+    # the bigger rear patch filters the short waves more (eq 35); the long ones pass
+    assert np.all(gain[:2] == 1.0) and np.all(gain[2:] <= 1.0) and np.all(gain[2:, -1] < 0.5)
+    out = rut_after_machine(case, length=12.0)
+    res = out["result"]
+    assert res.info["wheel_names"] == ["front_left", "front_right", "rear_left", "rear_right"]
+    assert out["mean"] == pytest.approx(res.rut.mean()) and out["max"] >= max(out["mean_per_track"])
+    assert out["mean"] > out["mean_after_first_axle"] > 0
+    ds = machine_passage_dataset(res, case)
+    for name, var in ds.data_vars.items():
+        assert "units" in var.attrs and "long_name" in var.attrs, name
+        assert np.all(np.isfinite(var.values)), name
+    assert ds["rut"].shape == (2, res.path_x.size) and ds.attrs["ground_cross_coupling"] == "none"
