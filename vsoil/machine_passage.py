@@ -81,6 +81,7 @@ from .passage import (
     _choice,
     _ContactSystem,
     _law_step,
+    _patch_steps,
     _rational_half_space,
     _rfft_weights,
     _trig_eval,
@@ -485,12 +486,7 @@ def simulate_machine_passage(profile, *, machine, soil, speed, rheology=None, no
     d = x_w - x_w.max()  # offset of each wheel behind the front one [m], <= 0
     dt_out = profile.dx / V
     r_ref = float(radii.min())
-    T_p = 2.0 * r_ref / V
-    hmax = min(0.5 * dt_out, positive_scalar("max_step", max_step))
-    Np = int(math.ceil(T_p / hmax - 1e-9)) if steps_per_patch is None else int(steps_per_patch)
-    if Np < 2:
-        raise ValueError(f"steps_per_patch must be >= 2, got {steps_per_patch!r}")
-    h = T_p / Np
+    Np, h = _patch_steps(2.0 * r_ref / V, dt_out, max_step, steps_per_patch)
     lead = float(np.max((radii + d) / V))  # time for the front-most patch edge to reach x = 0 [s]
     if warmup is None:
         warmup = 1.001 * lead + (2.0 if nonlinear else 0.0)

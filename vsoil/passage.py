@@ -883,6 +883,16 @@ def _choice(name, value, allowed):
     return value
 
 
+def _patch_steps(T_p, dt_out, max_step, steps_per_patch):
+    """(N_p, h): steps per patch time T_p [s] (given, or the fewest with h <= dt_out/2 and
+    h <= max_step) and the step h = T_p / N_p [s]."""
+    hmax = min(0.5 * dt_out, positive_scalar("max_step", max_step))
+    Np = int(math.ceil(T_p / hmax - 1e-9)) if steps_per_patch is None else int(steps_per_patch)
+    if Np < 2:
+        raise ValueError(f"steps_per_patch must be >= 2, got {steps_per_patch!r}")
+    return Np, T_p / Np
+
+
 def simulate_passage(profile, *, soil, vehicle, radius, speed, rheology=None, nonlinear=True,
                      rule="ratchet", law_order="full", contact="one_sided", renewal="patch",
                      static_load="dynamic_only", hardening=False, compactability=None, passes=1,
@@ -1041,11 +1051,7 @@ def simulate_passage(profile, *, soil, vehicle, radius, speed, rheology=None, no
     W = vehicle.total_mass * GRAVITY
     dt_out = profile.dx / V
     T_p = 2.0 * r / V
-    hmax = min(0.5 * dt_out, positive_scalar("max_step", max_step))
-    Np = int(math.ceil(T_p / hmax - 1e-9)) if steps_per_patch is None else int(steps_per_patch)
-    if Np < 2:
-        raise ValueError(f"steps_per_patch must be >= 2, got {steps_per_patch!r}")
-    h = T_p / Np
+    Np, h = _patch_steps(T_p, dt_out, max_step, steps_per_patch)
     if warmup is None:
         warmup = 1.001 * r / V + (2.0 if nonlinear else 0.0)
     warmup = float(warmup)

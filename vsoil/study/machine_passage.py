@@ -20,6 +20,7 @@ import dataclasses
 import numpy as np
 
 from .. import machine as mc
+from .._docstrings import expand_module, library
 from ..compaction import proctor_hardening
 from ..linear import input_spectrum
 from ..machine_passage import simulate_machine_passage, track_of
@@ -30,6 +31,14 @@ from .progress import progress_logger
 from .stages import characterize_case
 
 __all__ = ["machine_passage_inputs", "run_machine_passage", "rut_after_machine"]
+
+_DOCS = library("""
+.. length_seed
+length : float, optional
+    Path length [m]; default ``passage.length``.
+seed : int, optional
+    Roughness seed; default ``passage.seed``.
+""")
 
 
 def _validated(case):
@@ -78,10 +87,7 @@ def machine_passage_inputs(case, *, length=None, seed=None):
     case : mapping
         A machine case with a ``passage`` block (validated here,
         :class:`vsoil.study.config.ConfigError` on bad input).
-    length : float, optional
-        Path length [m]; default ``passage.length``.
-    seed : int, optional
-        Roughness seed; default ``passage.seed``.
+    {length_seed}
 
     Returns
     -------
@@ -127,10 +133,7 @@ def run_machine_passage(case, *, length=None, seed=None, progress=True):
     ----------
     case : mapping
         A machine case with a ``passage`` block (validated here).
-    length : float, optional
-        Path length [m]; default ``passage.length``.
-    seed : int, optional
-        Roughness seed; default ``passage.seed``.
+    {length_seed}
     progress : bool, optional
         Log the integration's progress (:func:`vsoil.study.progress.progress_logger`).
 
@@ -155,10 +158,7 @@ def rut_after_machine(case, *, length=None, seed=None):
     case : mapping
         A machine case with a ``passage`` block (validated here); e.g. one tyre pressure of a
         sweep over ``inflation_pressure``.
-    length : float, optional
-        Path length [m]; default ``passage.length``.
-    seed : int, optional
-        Roughness seed; default ``passage.seed``.
+    {length_seed}
 
     Returns
     -------
@@ -175,3 +175,7 @@ def rut_after_machine(case, *, length=None, seed=None):
                 mean_per_track=[float(v) for v in res.rut.mean(axis=1)],
                 max_per_track=[float(v) for v in res.rut.max(axis=1)],
                 mean_after_first_axle=float(res.rut_after_wheel[front].mean()), result=res)
+
+
+# The docstrings' {key} lines are shared entries (vsoil._docstrings), filled in here.
+expand_module(globals(), _DOCS)

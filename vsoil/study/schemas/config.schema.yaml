@@ -341,7 +341,7 @@ $defs:
       passage:
         type: object
         additionalProperties: false
-        description: "Time-domain passage over a seeded roughness realization (quarter car only); non-linear with the rut when the case has rheology."
+        description: "Time-domain passage over a seeded roughness realization (the quarter car, or a machine case: the whole machine, vsoil.study.machine_passage); non-linear with the rut when the case has rheology."
         properties:
           length: {$ref: "#/$defs/positive", default: 50.0, description: "Path length [m]."}
           dx: {$ref: "#/$defs/positive", default: 0.02, description: "Profile / output spacing [m]."}
