@@ -135,7 +135,7 @@ class _MachineSystem:
     [x_U, v_U, F_1', w_hs, q] (the wheel rows of :class:`vsoil.passage._ContactSystem`, its
     x_S, v_S being the body displacement and rate above the wheel, B_w = (T b)_w). Inputs u_w,
     the displacement source between ground and tyre of each wheel. The body obeys
-    :math:`M_b\ddot b = T^T Q`, Q_w = k_w (x_U - B_w) + c_w (v_U - \dot B_w)`.
+    :math:`M_b\ddot b = T^T Q`, :math:`Q_w = k_w (x_U - B_w) + c_w (v_U - \dot B_w)`.
     """
 
     def __init__(self, machine, fits):
