@@ -652,6 +652,7 @@ def _march(*, Fy, disc, sysm, h, laws, rule, W, law_static, one_sided, wins, cel
     znew = np.empty(n)
     next_report, step_report = 0, max(1, M // 100)
     views = [(cells[track[w]], k0, ws, we) for w, (k0, ws, we, _) in enumerate(wins)]
+    g_plain = [float(ws @ we) for _, ws, we, _ in wins]  # d s / d Delta without hardening
     for i in range(M):
         if progress is not None and i >= next_report:
             progress(i / M)
@@ -668,7 +669,7 @@ def _march(*, Fy, disc, sysm, h, laws, rule, W, law_static, one_sided, wins, cel
             c, k0, ws, we = views[w]
             blk = c[k0 + i:k0 + i + ws.size]
             hard = hards[w]
-            gw = float((hard.factor(blk) * ws * we).sum()) if hard is not None else float(ws @ we)
+            gw = float((hard.factor(blk) * ws * we).sum()) if hard is not None else g_plain[w]
             Kw = K[w]
             F0 = F0s[w]
             delta = 0.0
