@@ -317,6 +317,44 @@ def test_wayside_field_bad_inputs_raise(clay_passage):
         ff.wayside_field(clay_passage, [0.0], [1.0], [1e3], c_p=300.0, c_s=60.0, rho=1275.51)
 
 
+def test_moving_sources_field_is_the_coherent_sum_of_offset_contacts(clay_passage):
+    """Two contacts (an axle's two wheels, 1.8 m apart, the second 2.6 m behind with its own force)
+    against the direct harmonic sum of both point sources; one source is wayside_field exactly."""
+    p = clay_passage
+    gx, gy = np.linspace(0.0, 20.0, 6), np.linspace(-6.0, 9.0, 4)
+    frames = np.linspace(0.6, 3.4, 4)
+    kw = dict(c_p=300.0, c_s=60.0, rho=1275.51, r_min=float(p.radius))
+    F2 = np.roll(p.contact_force, 37) * 0.7
+    xs = np.vstack([p.vehicle_x + 0.0, p.vehicle_x - 2.6])
+    ys = np.array([0.9, -0.9])
+    v = ff.moving_sources_field(p.time, xs, ys, np.vstack([p.contact_force, F2]), gx, gy, frames, **kw)
+    N = p.time.size
+    f = np.fft.rfftfreq(N, p.dt)[1:-1]
+    for n, iy, ix in [(0, 0, 0), (2, 3, 5), (3, 1, 3), (1, 2, 1)]:
+        direct = 0.0
+        for F, xsrc, ysrc in [(p.contact_force, xs[0], ys[0]), (F2, xs[1], ys[1])]:
+            Fk = (np.fft.rfft(F - F.mean()) * 2 / N)[1:-1]
+            r = np.hypot(gx[ix] - np.interp(frames[n], p.time, xsrc), gy[iy] - ysrc)
+            G = ff.hybrid_point_load(r, f, c_p=300.0, c_s=60.0, rho=1275.51)
+            direct += np.sum(2j * np.pi * f * Fk * G * np.exp(2j * np.pi * f * frames[n])).real
+        assert_allclose(v[n, iy, ix], direct, rtol=5e-3, atol=1e-3 * np.abs(v).max())
+    one = ff.moving_sources_field(p.time, p.vehicle_x[None], [0.0], p.contact_force[None], gx, gy,
+                                  frames, **kw)
+    assert np.array_equal(one, ff.wayside_field(p, gx, gy, frames, c_p=300.0, c_s=60.0, rho=1275.51))
+
+
+def test_moving_sources_field_refuses_mismatched_sources(clay_passage):
+    p = clay_passage
+    kw = dict(c_p=300.0, c_s=60.0, rho=1275.51, r_min=0.2)
+    with pytest.raises(ValueError, match="n_sources, n_time"):
+        ff.moving_sources_field(p.time, p.vehicle_x[None], [0.0, 1.0], p.contact_force[None], [0.0],
+                                [1.0], [0.5], **kw)
+    with pytest.raises(ValueError, match="finite"):
+        F = p.contact_force.copy()
+        F[3] = np.nan
+        ff.moving_sources_field(p.time, p.vehicle_x[None], [0.0], F[None], [0.0], [1.0], [0.5], **kw)
+
+
 # --------------------------------------------------------------------------- 4-point Lagrange stencil
 
 

@@ -26,7 +26,9 @@ Contents
 * :func:`wayside_field` -- the surface particle velocity during a time-domain
   passage (:class:`vsoil.passage.PassageResult`): the harmonics of the
   contact-force history radiated from the vehicle's current position through
-  :func:`hybrid_point_load`, on a receiver grid and at given frame times.
+  :func:`hybrid_point_load`, on a receiver grid and at given frame times;
+  :func:`moving_sources_field` the same for several contacts (a whole machine),
+  summed coherently.
 
 References
 ----------
@@ -115,6 +117,7 @@ __all__ = [
     "eq47_amplitude_ratio",
     "hybrid_point_load",
     "lagrange4_stencil",
+    "moving_sources_field",
     "normalized_point_load",
     "normalized_rayleigh_pole",
     "point_load_displacement",
@@ -1295,7 +1298,8 @@ def wayside_field(result, grid_x, grid_y, frame_times, *, c_p, c_s, rho, band=No
     ----------
     result : PassageResult
         A passage (:mod:`vsoil.passage`); needs ``time`` [s], ``vehicle_x`` [m],
-        ``contact_force`` [N] (uniform time grid) and ``radius`` [m].
+        ``contact_force`` [N] (uniform time grid) and ``radius`` [m]. Several
+        contacts (a whole machine) are :func:`moving_sources_field`.
     grid_x : 1-D array
         Receiver coordinates along the path [m] (the vehicle drives along y = 0
         from x = 0).
@@ -1325,6 +1329,69 @@ def wayside_field(result, grid_x, grid_y, frame_times, *, c_p, c_s, rho, band=No
         Vertical particle velocity [m/s], positive **downward** (the sign of u_z
         of :func:`point_load_displacement`, compression force positive).
     """
+    return moving_sources_field(result.time, np.asarray(result.vehicle_x, float)[None, :], [0.0],
+                                np.asarray(result.contact_force, float)[None, :], grid_x, grid_y,
+                                frame_times, c_p=c_p, c_s=c_s, rho=rho, band=band,
+                                r_min=float(result.radius) if r_min is None else r_min, chunk=chunk,
+                                switch_wavelengths=switch_wavelengths)
+
+
+def moving_sources_field(time, source_x, source_y, contact_force, grid_x, grid_y, frame_times, *,
+                         c_p, c_s, rho, r_min, band=None, chunk=512, switch_wavelengths=None):
+    r"""Vertical surface particle velocity of several moving contacts, summed coherently [m/s].
+
+    The field of :func:`wayside_field` for N contact patches (the wheels of a machine,
+    :mod:`vsoil.machine`): contact s at :math:`(x_s(t), y_s)` with the dynamic force
+    history :math:`F_s(t)` radiates as a quasi-static point source (Doppler shift
+    neglected) and the velocities add with their phases,
+
+    .. math::
+       v(x,y,t) = \sum_s\sum_k \mathrm{Re}\big[i\omega_k F_{s,k}\,G(r_s(t),f_k)\,e^{i\omega_k t}\big],
+       \qquad r_s(t) = \sqrt{(x - x_s(t))^2 + (y - y_s)^2},
+
+    which is exact superposition for the linear elastic half-space (the ground
+    cross-coupling of the patches is already in the forces). Same numerics as
+    :func:`wayside_field` (one Green's table and one r grid for all sources).
+
+    Parameters
+    ----------
+    time : 1-D array
+        Uniform times of the record [s].
+    source_x : array_like, shape (n_sources, n_time)
+        Position of each contact along the path [m].
+    source_y : array_like, shape (n_sources,)
+        Lateral position of each contact [m] (the receivers' y axis).
+    contact_force : array_like, shape (n_sources, n_time)
+        Dynamic contact force of each contact, compression positive [N] (its mean
+        over the record is removed).
+    grid_x : 1-D array
+        Receiver coordinates along the path [m].
+    grid_y : 1-D array
+        Receiver lateral coordinates [m].
+    frame_times : 1-D array
+        Times of the frames [s], within the record.
+    c_p : float
+        P-wave speed of the soil [m/s].
+    c_s : float
+        S-wave speed of the soil [m/s].
+    rho : float
+        Soil density [kg/m^3].
+    r_min : float
+        Smallest source distance [m] (the contact radius: the point-load field is
+        singular at r = 0).
+    band : (f_lo, f_hi), optional
+        Frequencies kept [Hz] (default all but DC, up to the Nyquist frequency).
+    chunk : int
+        Frequencies per matrix product.
+    switch_wavelengths : float, optional
+        Near/far switch distance of :func:`hybrid_point_load` [Rayleigh wavelengths].
+
+    Returns
+    -------
+    ndarray, shape (frame, y, x)
+        Vertical particle velocity [m/s], positive **downward** (compression force
+        positive).
+    """
     gx = np.asarray(grid_x, float).ravel()
     gy = np.asarray(grid_y, float).ravel()
     ft = np.asarray(frame_times, float).ravel()
@@ -1333,27 +1400,36 @@ def wayside_field(result, grid_x, grid_y, frame_times, *, c_p, c_s, rho, band=No
     if not (np.all(np.isfinite(gx)) and np.all(np.isfinite(gy)) and np.all(np.isfinite(ft))):
         raise ValueError("grid_x, grid_y and frame_times must be finite")
     c_p, c_s, rho = positive_scalar("c_p", c_p), positive_scalar("c_s", c_s), positive_scalar("rho", rho)
-    t = np.asarray(result.time, float)
-    F = np.asarray(result.contact_force, float)
+    r_min = positive_scalar("r_min", r_min)
+    t = np.asarray(time, float).ravel()
+    F = np.atleast_2d(np.asarray(contact_force, float))
+    XS = np.atleast_2d(np.asarray(source_x, float))
+    YS = np.asarray(source_y, float).ravel()
     N = t.size
+    if N < 2 or F.shape != (YS.size, N) or XS.shape != F.shape:
+        raise ValueError(f"contact_force and source_x must have shape (n_sources, n_time) = "
+                         f"({YS.size}, {N}); got {F.shape} and {XS.shape}")
+    if not (np.all(np.isfinite(F)) and np.all(np.isfinite(XS)) and np.all(np.isfinite(YS))):
+        raise ValueError("contact_force, source_x and source_y must be finite")
     dt = t[1] - t[0]
     if ft.min() < t[0] - 1e-9 or ft.max() > t[-1] + dt:
         raise ValueError("frame_times must lie within the record")
     f = np.fft.rfftfreq(N, dt)
-    Fk = np.fft.rfft(F - F.mean()) * (2.0 / N)
+    Fk = np.fft.rfft(F - F.mean(axis=1, keepdims=True), axis=1) * (2.0 / N)
     lo, hi = (f[1], f[-1]) if band is None else (float(band[0]), float(band[1]))
     keep = (f >= lo) & (f <= hi) & (f > 0)
     if N % 2 == 0:
         keep[-1] = False  # Nyquist bin (its 2/N weight would double it)
-    f, Fk = f[keep], Fk[keep]
+    f, Fk = f[keep], Fk[:, keep]
     if f.size == 0:
         raise ValueError("no frequency of the record lies in the band")
     mu = rho * c_s**2
-    r_min = float(result.radius) if r_min is None else positive_scalar("r_min", r_min)
-    xv = np.interp(ft, t, result.vehicle_x)
-    dxr = gx[None, None, :] - xv[:, None, None]
-    R = np.maximum(np.sqrt(dxr**2 + gy[None, :, None] ** 2), r_min)  # (frame, y, x)
-    r_max = float(R.max())
+    R = []  # per source: (frame, y, x)
+    for xs_t, ys in zip(XS, YS):
+        xv = np.interp(ft, t, xs_t)
+        dxr = gx[None, None, :] - xv[:, None, None]
+        R.append(np.maximum(np.sqrt(dxr**2 + (gy[None, :, None] - ys) ** 2), r_min))
+    r_max = max(float(Rs.max()) for Rs in R)
     c_r = float(rayleigh_speed(c_p, c_s))
     dr = min(c_r / f.max() / 10.0, max(r_max - r_min, 1e-3) / 8.0)
     nr = int(math.ceil((r_max - r_min) / dr)) + 4
@@ -1361,20 +1437,24 @@ def wayside_field(result, grid_x, grid_y, frame_times, *, c_p, c_s, rho, band=No
     rg[0] = max(rg[0], 1e-3 * r_min)
     spline = _green_table(c_p, c_s, rho, 2.0 * np.pi * f.max() * rg[-1] / c_s,
                           switch_wavelengths=switch_wavelengths)
-    Q = np.zeros((nr, ft.size))  # r u on the r grid, per frame
+    Q = np.zeros((YS.size, nr, ft.size))  # r u on the r grid, per source and frame
     for i0 in range(0, f.size, int(chunk)):
         fc = f[i0:i0 + int(chunk)]
         wc = 2.0 * np.pi * fc
         g = spline(np.outer(rg, wc / c_s)) / mu  # r G(r, f)  [m^2/N]
-        ph = (1j * wc * Fk[i0:i0 + int(chunk)])[:, None] * np.exp(1j * np.outer(wc, ft))
-        Q += (g @ ph).real
-    # 4-point Lagrange interpolation of r u in r, per frame
-    i, w = lagrange4_stencil((R - rg[0]) / dr, nr)
+        frame_phase = np.exp(1j * np.outer(wc, ft))
+        for s in range(YS.size):
+            ph = (1j * wc * Fk[s, i0:i0 + int(chunk)])[:, None] * frame_phase
+            Q[s] += (g @ ph).real
+    # 4-point Lagrange interpolation of r u in r, per source and frame
     fr = np.arange(ft.size)[:, None, None]
-    Qt = Q.T  # (frame, nr)
-    out = (w[..., 0] * Qt[fr, i] + w[..., 1] * Qt[fr, i + 1] + w[..., 2] * Qt[fr, i + 2]
-           + w[..., 3] * Qt[fr, i + 3])
-    return out / R
+    out = np.zeros((ft.size, gy.size, gx.size))
+    for s, Rs in enumerate(R):
+        i, w = lagrange4_stencil((Rs - rg[0]) / dr, nr)
+        Qt = Q[s].T  # (frame, nr)
+        out += (w[..., 0] * Qt[fr, i] + w[..., 1] * Qt[fr, i + 1] + w[..., 2] * Qt[fr, i + 2]
+                + w[..., 3] * Qt[fr, i + 3]) / Rs
+    return out
 
 
 # The docstrings' {key} lines are shared entries (vsoil._docstrings), filled in here.
