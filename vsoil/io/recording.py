@@ -357,6 +357,64 @@ def ground_strip(path_x, surface_z, x_now, contact_z, ahead=0.0) -> np.ndarray:
     return np.vstack([[[x_now, 0.0, contact_z]], pts])
 
 
+def log_field_frames(rec, entity, ds, idx, *, field_scale, field_offset, field_ref, log_static):
+    """Log the wayside field frames ``idx`` as a height- and colour-mapped ``Mesh3D``.
+
+    The mesh's vertices are the receivers (``grid_x``, ``grid_y``) at the drawn height
+    field_offset + :func:`field_heights` of the upward particle velocity; their colours
+    :func:`colormap` within +-``field_ref``. Sent in columnar chunks of whole frames of
+    about :data:`FIELD_CHUNK_BYTES`.
+
+    Parameters
+    ----------
+    rec : rerun.RecordingStream
+        The open recording.
+    entity : str
+        Entity path of the mesh.
+    ds : xarray.Dataset
+        Dataset with ``ground_velocity`` over (``frame_time``, ``grid_y``, ``grid_x``)
+        [m/s] (positive down unless its ``positive`` attribute says "up").
+    idx : numpy.ndarray
+        Indices of the frames to log (:func:`frame_indices`).
+    field_scale : float
+        Height per particle velocity [m per m/s].
+    field_offset : float
+        Height of the field's rest level [m].
+    field_ref : float
+        Reference velocity of the colour limits and the height clip [m/s]
+        (:func:`field_reference`).
+    log_static : callable
+        ``log_static(entity, archetype)`` logs a static archetype and flushes.
+    """
+    import rerun as rr
+
+    ft = np.asarray(ds["frame_time"].values, dtype=np.float64)
+    gx = np.asarray(ds["grid_x"].values, dtype=np.float64)
+    gy = np.asarray(ds["grid_y"].values, dtype=np.float64)
+    nx, ny = gx.size, gy.size
+    gv = _upward(ds, "ground_velocity", "down")  # upward particle velocity
+    xx, yy = np.meshgrid(gx.astype(np.float32), gy.astype(np.float32))
+    xy = np.stack([xx.ravel(), yy.ravel()], 1)
+    log_static(entity, rr.Mesh3D.from_fields(triangle_indices=grid_triangles(nx, ny)))
+    n_vert = nx * ny
+    per_chunk = max(1, FIELD_CHUNK_BYTES // max(1, 16 * n_vert))
+    for start in range(0, idx.size, per_chunk):
+        sel = idx[start:start + per_chunk]
+        v = np.asarray(gv[sel], dtype=np.float64).reshape(sel.size, n_vert)
+        pos = np.empty((sel.size, n_vert, 3), dtype=np.float32)
+        pos[:, :, :2] = xy
+        pos[:, :, 2] = field_offset + field_heights(v, field_scale, field_ref)
+        cols = colormap(v, -field_ref, field_ref)
+        rec.send_columns(
+            entity,
+            indexes=[rr.TimeColumn(TIMELINE, duration=_duration(ft[sel])),
+                     rr.TimeColumn(FRAME_TIMELINE, sequence=sel.astype(np.int64))],
+            columns=rr.Mesh3D.columns(
+                vertex_positions=pos.reshape(-1, 3), vertex_colors=cols.reshape(-1),
+            ).partition(np.full(sel.size, n_vert)),
+        )
+
+
 # --------------------------------------------------------------------------------------
 # writer
 # --------------------------------------------------------------------------------------
@@ -667,30 +725,8 @@ def write_recording(
 
         # ---- wayside field: a height- and colour-mapped mesh per logged frame ----
         if has_field:
-            gx = np.asarray(ds["grid_x"].values, dtype=np.float64)
-            gy = np.asarray(ds["grid_y"].values, dtype=np.float64)
-            nx, ny = gx.size, gy.size
-            gv = _upward(ds, "ground_velocity", "down")  # upward particle velocity
-            xx, yy = np.meshgrid(gx.astype(np.float32), gy.astype(np.float32))
-            xy = np.stack([xx.ravel(), yy.ravel()], 1)
-            log_static(FIELD, rr.Mesh3D.from_fields(triangle_indices=grid_triangles(nx, ny)))
-            n_vert = nx * ny
-            per_chunk = max(1, FIELD_CHUNK_BYTES // max(1, 16 * n_vert))
-            for start in range(0, idx.size, per_chunk):
-                sel = idx[start:start + per_chunk]
-                v = np.asarray(gv[sel], dtype=np.float64).reshape(sel.size, n_vert)
-                pos = np.empty((sel.size, n_vert, 3), dtype=np.float32)
-                pos[:, :, :2] = xy
-                pos[:, :, 2] = field_offset + field_heights(v, field_scale, field_ref)
-                cols = colormap(v, -field_ref, field_ref)
-                rec.send_columns(
-                    FIELD,
-                    indexes=[rr.TimeColumn(TIMELINE, duration=_duration(ft[sel])),
-                             rr.TimeColumn(FRAME_TIMELINE, sequence=sel.astype(np.int64))],
-                    columns=rr.Mesh3D.columns(
-                        vertex_positions=pos.reshape(-1, 3), vertex_colors=cols.reshape(-1),
-                    ).partition(np.full(sel.size, n_vert)),
-                )
+            log_field_frames(rec, FIELD, ds, idx, field_scale=field_scale, field_offset=field_offset,
+                             field_ref=field_ref, log_static=log_static)
         rec.flush()
     except BaseException:
         rec.disconnect()
