@@ -287,6 +287,9 @@ class MachinePassageResult:
     info : dict
         Run statistics (step, steps, cells per patch, lift-off fractions per wheel,
         the step coupling, wall time) and the model options.
+    wheel_xy : numpy.ndarray
+        Wheel positions (x_w, y_w) from the centre of gravity, shape (wheels, 2) [m]
+        (:meth:`vsoil.machine.Machine.positions`).
     """
 
     time: np.ndarray
@@ -311,6 +314,7 @@ class MachinePassageResult:
     speed: float
     nonlinear: bool
     info: dict = field(default_factory=dict)
+    wheel_xy: np.ndarray = None
 
     @property
     def liftoff(self):
@@ -596,7 +600,7 @@ def simulate_machine_passage(profile, *, machine, soil, speed, rheology=None, no
         unsprung_displacement=xU.T.copy(), soil_displacement=(w_hs + s_out).T.copy(),
         body_dofs=sysm.dofs, body_displacement=zt[:, :nb].T.copy(), body_acceleration=bdd.T.copy(),
         driver_acceleration=a_drv, a_w=a_w, rut_after_wheel=rut_after, rut=rut, speed=V,
-        nonlinear=bool(nonlinear), info=info)
+        nonlinear=bool(nonlinear), info=info, wheel_xy=np.asarray(machine.positions(), float))
 
 
 def _gaps(Fnew, W, K, Keff):

@@ -1111,7 +1111,7 @@ def layered_dataset(stage, case):
 expand_module(globals(), _DOCS)
 
 
-def machine_passage_dataset(result, case):
+def machine_passage_dataset(result, case, field=None):
     """Pack a time-domain machine passage into an ``xarray.Dataset``.
 
     Coordinates ``time`` [s], ``path_x`` [m], ``wheel`` (names) and ``track`` (0: y >= 0,
@@ -1130,6 +1130,10 @@ def machine_passage_dataset(result, case):
     case : mapping
         Validated machine case, recorded in the attributes; ``result.info["wheel_names"]``
         (set by :func:`vsoil.study.machine_passage.run_machine_passage`) names the wheels.
+    field : tuple, optional
+        ``(frame_times [s], grid_x [m], grid_y [m], velocity [m/s])`` of
+        :func:`vsoil.study.machine_passage.machine_passage_field`: adds ``ground_velocity``
+        (frame_time, grid_y, grid_x) and its largest magnitude per receiver ``peak_ground_velocity``.
 
     Returns
     -------
@@ -1174,6 +1178,8 @@ def machine_passage_dataset(result, case):
         "rut_after_wheel_mean": (("wheel",), r.rut_after_wheel.mean(axis=1), {
             "units": "m", "long_name": "mean settlement of the wheel's track just after the wheel"}),
         "wheel_track": (("wheel",), np.asarray(r.wheel_track, float), {"units": "1", "long_name": "track of the wheel"}),
+        "wheel_x": (("wheel",), np.asarray(r.wheel_xy, float)[:, 0], {"units": "m", "long_name": "wheel position ahead of the centre of gravity"}),
+        "wheel_y": (("wheel",), np.asarray(r.wheel_xy, float)[:, 1], {"units": "m", "long_name": "wheel position left of the centre line"}),
         "contact_radius": (("wheel",), np.asarray(r.radius, float), {"units": "m", "long_name": "contact radius"}),
         "wheel_load": (("wheel",), W, {"units": "N", "long_name": "static wheel load"}),
         "liftoff_fraction_time": (("wheel",), np.asarray(r.info.get("liftoff_fraction_time", np.zeros(nw)), float), {
@@ -1186,8 +1192,20 @@ def machine_passage_dataset(result, case):
         data[f"body_{dof}"] = (("time",), r.body_displacement[k], {"units": u, "long_name": f"body {dof}, {sense}"})
         data[f"body_{dof}_acceleration"] = (("time",), r.body_acceleration[k],
                                             {"units": ua, "long_name": f"body {dof} acceleration, {sense}"})
+    if field is not None:
+        ft, gx, gy, v = field
+        coords.update(
+            frame_time=xr.Variable(("frame_time",), np.asarray(ft, float), {"units": "s", "long_name": "time of the field frame"}),
+            grid_x=xr.Variable(("grid_x",), np.asarray(gx, float), {"units": "m", "long_name": "receiver position along the path"}),
+            grid_y=xr.Variable(("grid_y",), np.asarray(gy, float), {"units": "m", "long_name": "receiver position left of the centre line"}))
+        data["ground_velocity"] = (("frame_time", "grid_y", "grid_x"), np.asarray(v, float), {
+            "units": "m s-1", "positive": "down",
+            "long_name": "vertical surface particle velocity of all contacts, summed coherently (farfield.moving_sources_field)"})
+        data["peak_ground_velocity"] = (("grid_y", "grid_x"), np.abs(np.asarray(v, float)).max(axis=0), {
+            "units": "m s-1", "long_name": "largest |vertical particle velocity| over the field frames"})
     attrs = _base_attrs(case, "time-domain machine passage")
     attrs.update(nonlinear=int(bool(r.nonlinear)), speed=float(r.speed), ground_cross_coupling="none",
+                 seed=int(case.get("passage", {}).get("seed", -1)),
                  sign_convention="heights, vehicle displacements up; soil displacement, sinkage, rut down; "
                                  "contact force compression positive",
                  info=json.dumps(r.info, sort_keys=True, default=str))

@@ -84,12 +84,16 @@ def _check(ds):
         raise ValueError("ground_velocity must be over (frame_time, grid_y, grid_x)")
 
 
-def _quaternions(pitch, roll):
-    """Unit quaternions (x, y, z, w) of a nose-up pitch and a left-side-up roll [rad].
+def _quaternions(pitch, roll, exaggeration):
+    """Unit quaternions (x, y, z, w) of the drawn nose-up pitch and left-side-up roll.
 
     x forward, y left, z up: nose up is a negative rotation about y, left side up a
-    positive rotation about x; the body turns by roll after pitch.
+    positive rotation about x; the body turns by roll after pitch. The angles drawn are
+    those of the vertically exaggerated scene, atan(exaggeration tan(angle)), so the body
+    lines up with the exaggerated wheel heights.
     """
+    pitch = np.arctan(exaggeration * np.tan(pitch))
+    roll = np.arctan(exaggeration * np.tan(roll))
     hp, hr = -0.5 * pitch, 0.5 * roll
     cp, sp, cr, sr = np.cos(hp), np.sin(hp), np.cos(hr), np.sin(hr)
     # q = q_pitch(y) * q_roll(x)
@@ -115,7 +119,7 @@ def track_surfaces(ds, frame_times, exaggeration):
     Returns
     -------
     dict
-        track -> array (frame, path_x) of scene heights [m] (upward).
+        Track -> array (frame, path_x) of scene heights [m] (upward).
     """
     t = np.asarray(ds["time"].values, dtype=np.float64)
     px = np.asarray(ds["path_x"].values, dtype=np.float64)
@@ -142,7 +146,7 @@ def track_surfaces(ds, frame_times, exaggeration):
 
 
 def write_machine_recording(machine_ds, path, *, application_id="vsoil", recording_id=None,
-                            exaggeration=10.0, field_scale=None, field_offset=0.0, frame_stride=1,
+                            exaggeration=3.0, field_scale=None, field_offset=0.0, frame_stride=1,
                             recording_name=None):
     """Write a Rerun recording of a machine passage dataset to ``path`` (``.rrd``) and return it.
 
@@ -160,8 +164,9 @@ def write_machine_recording(machine_ds, path, *, application_id="vsoil", recordi
     recording_id : str, optional
         Rerun recording id; default a UUID5 of the ``case`` and ``seed`` attributes.
     exaggeration : float, optional
-        Vertical display factor of the motions, the contact points and the ruts; the
-        pitch and roll angles are drawn x ``exaggeration`` too.
+        Vertical display factor of the motions, the contact points and the ruts (3: a
+        machine's pitch and the long roughness waves are large already); the pitch and
+        roll are drawn as the angles of the exaggerated scene, atan(exaggeration tan).
     field_scale : float, optional
         Field height per particle velocity [m per m/s] (default
         :func:`vsoil.io.recording.default_field_scale`).
@@ -257,7 +262,7 @@ def write_machine_recording(machine_ds, path, *, application_id="vsoil", recordi
             half_sizes=[[length / 2, width / 2, MACHINE_BODY_HEIGHT / 2]], colors=[[200, 120, 40]],
             fill_mode=rr.components.FillMode.Solid))
         rec.send_columns(MACHINE_BODY, indexes=times, columns=rr.Boxes3D.columns(
-            centers=np.stack([x_cg, np.zeros_like(t), body_z], 1), quaternions=_quaternions(ex * pitch, ex * roll)))
+            centers=np.stack([x_cg, np.zeros_like(t), body_z], 1), quaternions=_quaternions(pitch, roll, ex)))
         log_static(MACHINE_WHEELS, rr.Ellipsoids3D.from_fields(
             half_sizes=[[WHEEL_RADIUS, WHEEL_WIDTH / 2, WHEEL_RADIUS]] * nw, colors=[[40, 40, 40]] * nw,
             fill_mode=rr.components.FillMode.Solid))
@@ -323,7 +328,7 @@ def _description(ds, names, *, exaggeration, field_scale, field_ref, recording_i
         "## Drawing (display only; logged series are true values)", "",
         "| what | drawn as |", "|---|---|",
         f"| roughness, soil displacement, rut, gap, body bounce | x {exaggeration:g} vertical |",
-        f"| body pitch and roll | x {exaggeration:g} (angles) |",
+        f"| body pitch and roll | atan({exaggeration:g} tan(angle)), the angles of the exaggerated scene |",
         "| each track's ground line | fresh roughness ahead of the first wheel; behind each wheel the "
         "settlement that wheel left (the rear wheel runs on the front wheel's rut) |",
         f"| wheels, body | symbolic sizes (wheel radius {WHEEL_RADIUS:g} m); positions are data |",

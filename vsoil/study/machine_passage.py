@@ -1,8 +1,8 @@
 """The time-domain passage of a machine case: every wheel over the path, the rear on the front's rut.
 
 A machine case (``machine:`` block, :mod:`vsoil.study.machine`) with a ``passage`` block (the
-keys of the quarter-car passage, ``config/README.md``; ``passes`` must be 1, the wayside and
-multi-pass keys are not used) is turned into the objects of
+keys of the quarter-car passage, ``config/README.md``; ``passes`` must be 1; the wayside
+field keys ``field_x``, ``field_y``, ``frames`` and ``field_band`` give :func:`machine_passage_field`) is turned into the objects of
 :func:`vsoil.machine_passage.simulate_machine_passage`: the machine and its static wheel
 loads (:func:`vsoil.study.machine.machine_from_case`), the soil (eqs 1-9), the seeded profile of
 the first track at the smallest contact radius (eqs 34-35) and, with two tracks, the second
@@ -22,6 +22,7 @@ import numpy as np
 from .. import machine as mc
 from .._docstrings import expand_module, library
 from ..compaction import proctor_hardening
+from ..farfield import moving_sources_field
 from ..linear import input_spectrum
 from ..machine_passage import simulate_machine_passage, track_of
 from ..roughness import roughness_realization
@@ -30,7 +31,7 @@ from .machine import machine_from_case, wheel_names
 from .progress import progress_logger
 from .stages import characterize_case
 
-__all__ = ["machine_passage_inputs", "run_machine_passage", "rut_after_machine"]
+__all__ = ["machine_passage_field", "machine_passage_inputs", "run_machine_passage", "rut_after_machine"]
 
 _DOCS = library("""
 .. length_seed
@@ -148,6 +149,39 @@ def run_machine_passage(case, *, length=None, seed=None, progress=True):
                                       progress=progress_logger("machine passage") if progress else None)
     result.info["wheel_names"] = wheel_names(case)
     return result
+
+
+def machine_passage_field(case, result):
+    """The wayside particle velocity of a machine passage: every contact, summed coherently.
+
+    :func:`vsoil.farfield.moving_sources_field` of the wheels' dynamic contact forces at
+    their positions (``result.wheel_position``, ``result.wheel_xy``) on the case's
+    ``passage.field_x`` x ``field_y`` grid [m], at ``frames`` instants over the record,
+    within ``field_band`` [Hz]; the smallest source distance is the smallest contact radius.
+
+    Parameters
+    ----------
+    case : mapping
+        The machine case of the passage (validated here).
+    result : MachinePassageResult
+        Its passage (:func:`run_machine_passage`).
+
+    Returns
+    -------
+    tuple
+        ``(frame_times [s], grid_x [m], grid_y [m], velocity [m/s])``, the velocity over
+        (frame, y, x), positive down.
+    """
+    case = _validated(case)
+    p = case["passage"]
+    soil = characterize_case(case)
+    gx = np.linspace(p["field_x"][0], p["field_x"][1], int(p["field_x"][2]))
+    gy = np.linspace(p["field_y"][0], p["field_y"][1], int(p["field_y"][2]))
+    frames = np.linspace(result.time[0], result.time[-1], int(p["frames"]))
+    velocity = moving_sources_field(result.time, result.wheel_position, result.wheel_xy[:, 1], result.contact_force,
+                                    gx, gy, frames, c_p=float(soil.c_p), c_s=float(soil.c_s), rho=float(soil.rho),
+                                    r_min=float(np.min(result.radius)), band=tuple(p["field_band"]))
+    return frames, gx, gy, velocity
 
 
 def rut_after_machine(case, *, length=None, seed=None):

@@ -354,7 +354,8 @@ def all_outputs():
         if "inflation_sweep" in CASES[case]["machine"]:
             out.append(f"{REPORTS}/{case}/machine_pressure.png")
         if case in MACHINE_PASSAGE_CASES:
-            out += [f"{RESULTS}/{case}/machine_passage.nc", f"{REPORTS}/{case}/machine_passage.png"]
+            out += [f"{RESULTS}/{case}/machine_passage.nc", f"{REPORTS}/{case}/machine_passage.png",
+                    f"{RESULTS}/{case}/machine_passage.rrd"]
     for case in SURVEY_CASES:
         out += [f"{RESULTS}/{case}/survey.nc", f"{REPORTS}/{case}/dispersion.png",
                 f"{REPORTS}/{case}/profile_ensemble.png"]

@@ -68,3 +68,18 @@ rule machine_passage:
         "../envs/vsoil.yaml"
     script:
         "../scripts/machine_passage.py"
+
+
+# the rerun recording of the machine passage (every wheel, the ruts per track, the coherent field)
+rule machine_recording:
+    input:
+        data=f"{RESULTS}/{{case}}/machine_passage.nc",
+        code=code("machine_recording.py"),
+    output:
+        f"{RESULTS}/{{case}}/machine_passage.rrd",
+    log:
+        f"logs/{NAME}/{{case}}/machine_recording.log",
+    conda:
+        "../envs/vsoil.yaml"
+    script:
+        "../scripts/machine_recording.py"
