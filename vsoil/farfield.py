@@ -116,6 +116,7 @@ __all__ = [
     "hybrid_point_load",
     "lagrange4_stencil",
     "normalized_point_load",
+    "passage_band_maxima",
     "normalized_rayleigh_pole",
     "point_load_displacement",
     "rayleigh_dominance_distance",
@@ -1112,21 +1113,49 @@ def band_spectra(receivers, frequency, force_spectrum, *, speed, c_p, c_s, rho, 
     nominal, exact, lower, upper = third_octave_bands(frequency[0], frequency[-1])
     xv = np.linspace(x_a, x_b, int(n_positions))
     out = dict(nominal=nominal, exact=exact, lower=lower, upper=upper)
-    w2 = (2.0 * np.pi * frequency) ** 2
     for name, (xr, yr) in receivers.items():
         dist = np.maximum(np.hypot(float(xr) - xv, float(yr)), min_distance)
         g2s = _green2(dist, frequency, eta_f, **pars) * s_ff
-        res = {}
-        for key, integrand in (("displacement", g2s), ("velocity", g2s * w2)):
-            cum = np.concatenate([np.zeros((dist.size, 1)), np.cumsum(
-                0.5 * (integrand[:, 1:] + integrand[:, :-1]) * np.diff(frequency), axis=1)],
-                axis=1)
-            edges = np.array([np.interp(np.concatenate([lower, upper]), frequency, c)
-                              for c in cum])
-            band = edges[:, lower.size:] - edges[:, :lower.size]
-            res[key] = np.sqrt(np.maximum(band, 0.0).max(axis=0))
-        out[name] = res
+        out[name] = passage_band_maxima(frequency, g2s, lower, upper)
     return out
+
+
+def passage_band_maxima(frequency, displacement_psd, lower, upper):
+    r"""Compute the band rms of displacement and velocity, maximum over the source positions.
+
+    The band integral :math:`\int_{band} S_u df` (and :math:`\int_{band} (2\pi f)^2 S_u df`)
+    interpolates the cumulative trapezoidal integral at the band edges, as
+    :func:`band_spectra` does.
+
+    Parameters
+    ----------
+    frequency : numpy.ndarray
+        Strictly increasing frequencies (1-D) [Hz].
+    displacement_psd : numpy.ndarray
+        One-sided displacement PSD at the receiver, one row per source position,
+        shape (n_positions, n_f) [m^2/Hz].
+    lower : numpy.ndarray
+        Lower band edges [Hz].
+    upper : numpy.ndarray
+        Upper band edges [Hz].
+
+    Returns
+    -------
+    dict
+        ``displacement`` [m] and ``velocity`` [m/s]: per band, the maximum over the
+        positions of the band rms.
+    """
+    w2 = (2.0 * np.pi * frequency) ** 2
+    res = {}
+    for key, integrand in (("displacement", displacement_psd), ("velocity", displacement_psd * w2)):
+        cum = np.concatenate([np.zeros((integrand.shape[0], 1)), np.cumsum(
+            0.5 * (integrand[:, 1:] + integrand[:, :-1]) * np.diff(frequency), axis=1)],
+            axis=1)
+        edges = np.array([np.interp(np.concatenate([lower, upper]), frequency, c)
+                          for c in cum])
+        band = edges[:, lower.size:] - edges[:, :lower.size]
+        res[key] = np.sqrt(np.maximum(band, 0.0).max(axis=0))
+    return res
 
 
 # --------------------------------------------------------------------------
