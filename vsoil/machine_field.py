@@ -201,8 +201,8 @@ def _row_nodes(s_lo, s_hi, yy, wx, wy, relative_step, min_step):
 
 
 def machine_wayside_map(x, y, frequency, force_amplitude, *, wheel_x, wheel_y, speed, c_p, c_s, rho,
-                        eta=0.0, vehicle_x=0.0, passage=None, min_distance=farfield.CONTACT_RADIUS,
-                        switch_wavelengths=None, relative_step=0.05, min_step=0.02,
+                        eta=0.0, min_distance=farfield.CONTACT_RADIUS, switch_wavelengths=None,
+                        vehicle_x=0.0, passage=None, relative_step=0.05, min_step=0.02,
                         estimate_interpolation_error=True):
     r"""Compute wayside maps of a machine passing along the x axis: the coherent sum of its contacts.
 
@@ -294,8 +294,8 @@ def machine_wayside_map(x, y, frequency, force_amplitude, *, wheel_x, wheel_y, s
 
 
 def machine_band_spectra(receivers, frequency, force_amplitude, *, wheel_x, wheel_y, c_p, c_s, rho,
-                         eta=0.0, passage, n_positions=401, min_distance=farfield.CONTACT_RADIUS,
-                         switch_wavelengths=None):
+                         eta=0.0, min_distance=farfield.CONTACT_RADIUS, switch_wavelengths=None,
+                         passage, n_positions=401):
     r"""Compute the 1/3-octave band rms at named receivers, maximum over the machine's passage.
 
     As :func:`vsoil.farfield.band_spectra` (IEC 61260 bands inside the frequency range,
