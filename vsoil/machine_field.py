@@ -102,14 +102,25 @@ class _Green:
         r0_max = 2.0 * np.pi * float(f_max) * float(r_max) / self.c_s * 1.01 + 1.0
         self.spline = _table(float(c_p), float(c_s), float(rho), TABLE_BLOCK * math.ceil(r0_max / TABLE_BLOCK),
                              None if switch_wavelengths is None else float(switch_wavelengths))
+        knots = self.spline.x  # uniform (farfield._green_table)
+        self.step, self.last = float(knots[1] - knots[0]), knots.size - 2
+        self.re, self.im = np.ascontiguousarray(self.spline.c.real), np.ascontiguousarray(self.spline.c.imag)
+
+    def g(self, r0):
+        """The spline g(r0) evaluated piecewise on its uniform knots (Horner) [-]."""
+        i = np.minimum((r0 / self.step).astype(np.intp), self.last)
+        t = r0 - i * self.step
+        re, im = self.re, self.im
+        return (((re[0, i] * t + re[1, i]) * t + re[2, i]) * t + re[3, i]
+                + 1j * (((im[0, i] * t + im[1, i]) * t + im[2, i]) * t + im[3, i]))
 
     def __call__(self, r, f):
         """G on the outer grid r (n_r,) x f (n_f,) [m/N]."""
-        r0 = 2.0 * np.pi * np.multiply.outer(r, f) / self.c_s
-        g = self.spline(r0) / (self.mu * r[:, None])
+        rf = np.multiply.outer(r, f)
+        scale = 1.0 / (self.mu * r[:, None])
         if self.eta:
-            g = g * np.exp(-self.eta * np.pi * np.multiply.outer(r, f) / self.c_r)
-        return g
+            scale = scale * np.exp(-self.eta * np.pi * rf / self.c_r)
+        return self.g((2.0 * np.pi / self.c_s) * rf) * scale
 
 
 def _inputs(frequency, force_amplitude, wheel_x, wheel_y, min_distance):
@@ -232,9 +243,10 @@ def machine_wayside_map(x, y, frequency, force_amplitude, *, wheel_x, wheel_y, s
     min_step : float, optional
         Smallest step of the s grid [m].
     estimate_interpolation_error : bool, optional
-        Also evaluate the moments at the grid mid-points: the largest relative error of
-        a log-linear interpolation of the rms between the nodes (an estimate of how much
-        a passage maximum can fall between nodes).
+        Estimate how much the rms can change between the nodes (how much a passage
+        maximum can fall between them): the largest relative error of the rms at every
+        other node predicted log-linearly from its neighbours, i.e. on a grid twice as
+        coarse (an upper estimate; no extra evaluation).
 
     Returns
     -------
@@ -271,11 +283,13 @@ def machine_wayside_map(x, y, frequency, force_amplitude, *, wheel_x, wheel_y, s
         base = _row_nodes(s_lo, s_hi, yy, wx, wy, relative_step, min_step)
         s = np.unique(np.concatenate([base, s_inst, s_a, s_b]))
         m = _moments(green, s, np.full(s.size, yy), f, amp, wx, wy, rmin)
-        if estimate_interpolation_error and s.size > 1:
-            mid = 0.5 * (s[1:] + s[:-1])
-            mm = _moments(green, mid, np.full(mid.size, yy), f, amp, wx, wy, rmin)[:2]
-            approx = np.sqrt(m[:2, 1:] * m[:2, :-1])
-            interp_err = max(interp_err, float(np.max(np.abs(np.sqrt(approx / mm) - 1.0))))
+        if estimate_interpolation_error and s.size > 2:
+            # every other node predicted from its neighbours (log-linear in s): the error of a grid
+            # twice as coarse, an upper estimate for this one (about 4x for a smooth rms)
+            odd = np.arange(1, s.size - 1, 2)
+            w = (s[odd] - s[odd - 1]) / (s[odd + 1] - s[odd - 1])
+            approx = m[:2, odd - 1] ** (1.0 - w) * m[:2, odd + 1] ** w
+            interp_err = max(interp_err, float(np.max(np.abs(np.sqrt(approx / m[:2, odd]) - 1.0))))
         cum = np.concatenate([[0.0], np.cumsum(0.5 * (m[1, 1:] + m[1, :-1]) * np.diff(s))])
         i_inst = np.searchsorted(s, s_inst)
         u_rms[:, j], v_rms[:, j] = np.sqrt(m[0, i_inst]), np.sqrt(m[1, i_inst])

@@ -2,7 +2,9 @@
 # the whole machine (vsoil.machine, docs/machine.md) instead of the quarter car.
 #   snakemake -j2 --configfile config/sites/two_axle.yaml
 # A machine case runs the soil characterization and the machine stage only
-# (results/two_axle/tractor/machine.nc, reports/two_axle/tractor/machine.png).
+# (results/two_axle/tractor/machine.nc, reports/two_axle/tractor/machine.png): the solve, the wayside
+# field of all four contacts summed coherently (machine_wayside.png, DIN 4150-3 screening) and the
+# operator's sweep over inflation pressure x ballast x speed (machine_pressure.png).
 study: two_axle
 description: >
   A two-axle, four-wheel tractor (about 6.4 t) at 20 km/h on the very soft Ledsgard clay of the
@@ -25,7 +27,11 @@ cases:
       body_extent: [-1.8, 2.6]   # m from the centre of mass: rear hitch to front weights
       track_width: 1.8           # m
       driver_seat: [-0.5, 0.0]   # m, over the rear axle, on the centre line
-      inflation_sweep: [0.8e5, 1.2e5, 1.6e5, 2.0e5]   # Pa, every tyre: machine_pressure.png
+      sweep:                     # the operator's sweep: machine_pressure.png
+        inflation_pressure: [0.8e5, 1.2e5, 1.6e5, 2.0e5]   # Pa, every tyre
+        payload: [0.0, 1500.0]   # kg of ballast on the body at the centre of mass (illustrative)
+        speed: [2.78, 5.56]      # m/s (10 and 20 km/h)
+        ppv_distance: 10.0       # m from the path
       axles:
         front:
           x: 1.5                 # m ahead of the centre of mass
@@ -53,3 +59,5 @@ cases:
       n_filtered: 5.0
     frequency: {min: 0.1, max: 1000.0, points: 2000}
     sinkage_band: [0.1, 150.0]   # Hz
+    wayside:                     # the quarter car's keys; rows from 2 m: outside the tracks (y = +-0.9 m)
+      y: {min: 2.0, max: 40.0, points: 20}   # m

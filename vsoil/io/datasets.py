@@ -239,7 +239,7 @@ MACHINE_BODY_DOFS = {
 }
 
 
-def machine_dataset(solution, machine, case, soil, *, wheel_names, loads, sweep=None):
+def machine_dataset(solution, machine, case, soil, *, wheel_names, loads, sweep=None, wayside=None, grid=None):
     """Pack a :class:`vsoil.machine.MachineSolution` into an ``xarray.Dataset``.
 
     Coordinates ``frequency`` [Hz], ``wheel`` (names) and ``component`` (uncorrelated
@@ -265,6 +265,12 @@ def machine_dataset(solution, machine, case, soil, *, wheel_names, loads, sweep=
     sweep : tuple of numpy.ndarray, optional
         ``(pressure, z_rms, a_w, radius)`` of :func:`vsoil.study.machine.inflation_sweep`,
         stored on the coordinate ``inflation_pressure`` [Pa].
+    wayside : vsoil.study.machine.MachineWayside, optional
+        The machine's wayside field: maps on (``x``, ``y``), band spectra on
+        (``receiver``, ``band``), DIN 4150-3 screening per row and per receiver.
+    grid : vsoil.study.machine.MachineGrid, optional
+        The operator's sweep on (``grid_pressure`` [Pa], ``grid_payload`` [kg],
+        ``grid_speed`` [m/s]).
 
     Returns
     -------
@@ -350,6 +356,11 @@ def machine_dataset(solution, machine, case, soil, *, wheel_names, loads, sweep=
                              "sweep's pressure"})
         data["sweep_contact_radius"] = (pw, r_sweep, {"units": "m", "long_name": "contact radius, all tyres "
                                                       "at the sweep's pressure"})
+    for part in ((_machine_wayside_variables(wayside) if wayside is not None else None),
+                 (_machine_grid_variables(grid, ride) if grid is not None else None)):
+        if part is not None:
+            coords.update(part[0])
+            data.update(part[1])
     attrs = _base_attrs(case, "machine solve")
     attrs["ground_cross"] = str(s.ground.cross)
     return xr.Dataset(data, coords=coords, attrs=attrs)
@@ -663,6 +674,28 @@ def wayside_dataset(result, case):
     xarray.Dataset
         Maps on the receiver grid, band spectra and attenuation curves.
     """
+    coords, data = _wayside_map_variables(result)
+    coords.update({
+        "distance": ("distance", result.distance, {"units": "m", "long_name": "distance from the load"}),
+        "attenuation_frequency": ("attenuation_frequency", result.attenuation_frequency,
+                                  {"units": "Hz", "long_name": "frequency of the attenuation curves"}),
+    })
+    data.update({
+        "lamb_exact": (("distance", "attenuation_frequency"), result.exact,
+                       {"units": "m N-1", "long_name": "|u_z| per unit point force, Lamb's problem"}),
+        "rayleigh_only": (("distance", "attenuation_frequency"), result.rayleigh_only,
+                          {"units": "m N-1", "long_name": "|u_z| per unit force, Rayleigh pole alone"}),
+        "eq47": (("distance", "attenuation_frequency"), result.eq47,
+                 {"units": "m N-1", "long_name": "|u_z| per unit force from eq (47) with Y_soil = alpha F", "equation": "47"}),
+        "rayleigh_dominance_wavelengths": ((), result.dominance_wavelengths,
+                                           {"units": "1", "long_name": "distance in Rayleigh wavelengths beyond which the pole alone is within 10 %"}),
+    })
+    return xr.Dataset(data, coords=coords, attrs=_base_attrs(case, "wayside vibration"))
+
+
+def _wayside_map_variables(result):
+    """Coordinates and variables of the maps, band spectra and DIN 4150-3 screening of a wayside result
+    (:class:`vsoil.study.wayside.WaysideResult` or :class:`vsoil.study.machine.MachineWayside`)."""
     m = result.map
     names = list(result.receivers)
     coords = {
@@ -670,9 +703,6 @@ def wayside_dataset(result, case):
         "y": ("y", m.y, {"units": "m", "long_name": "receiver distance from the path"}),
         "receiver": ("receiver", names, {"long_name": "named receiver"}),
         "band": ("band", result.bands["exact"], {"units": "Hz", "long_name": "1/3-octave mid-band frequency"}),
-        "distance": ("distance", result.distance, {"units": "m", "long_name": "distance from the load"}),
-        "attenuation_frequency": ("attenuation_frequency", result.attenuation_frequency,
-                                  {"units": "Hz", "long_name": "frequency of the attenuation curves"}),
     }
     xy = ("x", "y")
     data = {
@@ -687,21 +717,62 @@ def wayside_dataset(result, case):
                           {"units": "m s-1", "long_name": "1/3-octave band rms velocity, maximum over the passage"}),
         "band_displacement": (("receiver", "band"), np.array([result.bands[n]["displacement"] for n in names]),
                               {"units": "m", "long_name": "1/3-octave band rms displacement, maximum over the passage"}),
-        "lamb_exact": (("distance", "attenuation_frequency"), result.exact,
-                       {"units": "m N-1", "long_name": "|u_z| per unit point force, Lamb's problem"}),
-        "rayleigh_only": (("distance", "attenuation_frequency"), result.rayleigh_only,
-                          {"units": "m N-1", "long_name": "|u_z| per unit force, Rayleigh pole alone"}),
-        "eq47": (("distance", "attenuation_frequency"), result.eq47,
-                 {"units": "m N-1", "long_name": "|u_z| per unit force from eq (47) with Y_soil = alpha F", "equation": "47"}),
         "dominant_frequency": (("y",), result.dominant_frequency, {"units": "Hz", "long_name": "frequency of the largest velocity PSD"}),
         "din4150_3_guideline": (("y",), result.din_guideline * 1e-3, {"units": "m s-1", "long_name": f"DIN 4150-3 guide value, line {result.building_class}"}),
         "din4150_3_ratio": (("y",), result.din_ratio, {"units": "1", "long_name": "worst PPV over x / DIN 4150-3 guide value"}),
         "mach": ((), m.mach, {"units": "1", "long_name": "V/c_R (moving source treated quasi-statically)"}),
-        "rayleigh_dominance_wavelengths": ((), result.dominance_wavelengths,
-                                           {"units": "1", "long_name": "distance in Rayleigh wavelengths beyond which the pole alone is within 10 %"}),
         "loss_factor": ((), result.loss_factor, {"units": "1", "long_name": "low-strain loss factor used for damping"}),
     }
-    return xr.Dataset(data, coords=coords, attrs=_base_attrs(case, "wayside vibration"))
+    return coords, data
+
+
+def _machine_wayside_variables(result):
+    """The machine's wayside maps and screening (:class:`vsoil.study.machine.MachineWayside`)."""
+    coords, data = _wayside_map_variables(result)
+    cls = result.building_class
+    data.update({
+        "receiver_ppv": (("receiver",), result.receiver_ppv, {"units": "m s-1", "long_name": "peak particle "
+                         "velocity estimate at the receiver over the passage, all contacts summed coherently"}),
+        "receiver_dominant_frequency": (("receiver",), result.receiver_frequency, {
+            "units": "Hz", "long_name": "frequency of the largest velocity PSD at the receiver, machine abreast"}),
+        "receiver_din4150_3_ratio": (("receiver",), [c.ratio for c in result.receiver_checks], {
+            "units": "1", "long_name": f"receiver PPV / DIN 4150-3 guide value, line {cls}"}),
+        "din4150_3_worst_ratio": ((), float(np.max(result.din_ratio)), {
+            "units": "1", "long_name": f"worst PPV on the map / DIN 4150-3 guide value, line {cls}"}),
+        "wayside_interpolation_error": ((), float(result.map.interpolation_error), {
+            "units": "1", "long_name": "largest relative error of the rms between the nodes of the map's grid"}),
+    })
+    return coords, data
+
+
+def _machine_grid_variables(grid, ride):
+    """The operator's sweep (:class:`vsoil.study.machine.MachineGrid`)."""
+    coords = {
+        "grid_pressure": ("grid_pressure", grid.pressure, {"units": "Pa", "long_name": "tyre inflation pressure of "
+                          "every wheel in the operator's sweep"}),
+        "grid_payload": ("grid_payload", grid.payload, {"units": "kg", "long_name": "payload on the body in the "
+                         "operator's sweep"}),
+        "grid_speed": ("grid_speed", grid.speed, {"units": "m s-1", "long_name": "speed in the operator's sweep"}),
+    }
+    g3 = ("grid_pressure", "grid_payload", "grid_speed")
+    g4 = g3 + ("wheel",)
+    at = f"at {grid.distance:g} m from the path abreast of a +-30 m passage"
+    data = {
+        "grid_z_rms": (g4, grid.z_rms, {"units": "m", "equation": "33", "long_name": "rms dynamic sinkage per "
+                       "passage of the wheel (frequency domain), at the sweep point"}),
+        "grid_contact_radius": (g4, grid.contact_radius, {"units": "m", "long_name": "contact radius at the sweep point"}),
+        "grid_a_w": (g3, grid.a_w, {**ride, "units": "m s-2", "long_name": "W_k-weighted rms vertical acceleration "
+                     "at the driver's seat at the sweep point"}),
+        "grid_ppv": (g3, grid.ppv, {"units": "m s-1", "long_name": f"peak particle velocity estimate {at}",
+                     "distance_m": grid.distance}),
+        "grid_dominant_frequency": (g3, grid.dominant_frequency, {"units": "Hz", "long_name": "frequency of the "
+                                    f"largest velocity PSD {at}"}),
+        "grid_din4150_3_ratio": (g3, grid.din_ratio, {"units": "1", "long_name": f"PPV {at} / DIN 4150-3 guide value"}),
+    }
+    if grid.rut is not None:
+        data["grid_rut"] = (g3, grid.rut, {"units": "m", "long_name": "rut depth after the machine (time-domain "
+                            "passage of all wheels)"})
+    return coords, data
 
 
 # ---------------------------------------------------------------------------

@@ -1,4 +1,4 @@
-"""Figures of the whole machine: contact forces per wheel, body bounce and pitch, ride at the seat."""
+"""Figures of the whole machine: contact forces per wheel, body, ride, wayside PPV map, operator's sweep."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ from matplotlib.figure import Figure
 from .._docstrings import expand_module
 
 from .linear import FREQ_LIM
+from .wayside import ppv_map
 
 
 def _freq_axis(ax, ylabel):
@@ -112,6 +113,77 @@ def pressure_sweep(pressure, z_rms, a_w, wheel_names, *, title=""):
     a_a.set_xlabel("Inflation pressure [kPa]")
     a_a.set_ylabel("a_w at the seat [m/s^2]")
     a_a.grid(True, alpha=0.3)
+    if title:
+        fig.suptitle(title)
+    return fig
+
+
+def machine_wayside_map(ds, *, title=""):
+    """Plot the machine's PPV map [mm/s] with its wheels, and the DIN 4150-3 ratio per receiver row.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Machine dataset with its wayside field (:func:`vsoil.io.datasets.machine_dataset`).
+    {title_figure}
+    """
+    fig = ppv_map(ds, title=title or "PPV of the whole machine (all contacts summed coherently)")
+    ax = fig.axes[0]
+    ax.plot(ds["wheel_x"].values, ds["wheel_y"].values, "wo", ms=4, mec="k", label="wheels (machine at x = 0)")
+    for name, xr_, yr_, v, q in zip(ds["receiver"].values, ds["receiver_x"].values, ds["receiver_y"].values,
+                                    ds["receiver_ppv"].values, ds["receiver_din4150_3_ratio"].values):
+        ax.annotate(f"{v * 1e3:.3g} mm/s ({q:.2g} x DIN)", (xr_, yr_), color="c", fontsize=7, xytext=(3, -9),
+                    textcoords="offset points")
+    ax.legend(fontsize=7, loc="upper right")
+    return fig
+
+
+def operator_sweep(pressure, payload, speed, sinkage, a_w, ppv, *, distance, rut=None, title=""):
+    """Plot the operator's trade-off against inflation pressure: rut or sinkage, a_w and PPV, a line per load and speed.
+
+    Parameters
+    ----------
+    pressure : array_like
+        Inflation pressures, shape (n_p,) [Pa].
+    payload : array_like
+        Payloads, shape (n_l,) [kg].
+    speed : array_like
+        Speeds, shape (n_v,) [m/s].
+    sinkage : array_like
+        RMS dynamic sinkage per passage, worst wheel, shape (n_p, n_l, n_v) [m]; drawn when
+        ``rut`` is None.
+    a_w : array_like
+        W_k-weighted seat acceleration, shape (n_p, n_l, n_v) [m/s^2].
+    ppv : array_like
+        PPV at ``distance``, shape (n_p, n_l, n_v) [m/s].
+    distance : float
+        Receiver distance of the PPV [m].
+    rut : array_like, optional
+        Rut depth after the machine, shape (n_p, n_l, n_v) [m] (the time-domain passage);
+        without it the first panel is the frequency-domain z_rms.
+    {title_figure}
+    """
+    p = np.asarray(pressure, float) * 1e-5
+    fig = Figure(figsize=(12.0, 4.0), layout="constrained")
+    axes = fig.subplots(1, 3)
+    if rut is None:
+        first = np.asarray(sinkage, float) * 1e3
+        label = "z_rms per passage, worst wheel [mm]\n(frequency-domain dynamic sinkage, not the rut)"
+    else:
+        first = np.asarray(rut, float) * 1e3
+        label = "rut depth after the machine [mm]"
+    panels = ((first, label), (np.asarray(a_w, float), "a_w at the driver's seat [m/s^2]"),
+              (np.asarray(ppv, float) * 1e3, f"PPV at {distance:g} m [mm/s]"))
+    styles = ("-", "--", ":", "-.")
+    for ax, (values, ylabel) in zip(axes, panels):
+        for j, m in enumerate(payload):
+            for k, v in enumerate(speed):
+                ax.plot(p, values[:, j, k], marker="o", ms=3, ls=styles[k % len(styles)], color=f"C{j}",
+                        label=f"payload {m:g} kg, {v * 3.6:.3g} km/h")
+        ax.set_xlabel("Inflation pressure [bar]")
+        ax.set_ylabel(ylabel)
+        ax.grid(True, alpha=0.3)
+    axes[0].legend(fontsize=7)
     if title:
         fig.suptitle(title)
     return fig

@@ -14,18 +14,34 @@ one track it is M b/L and M a/L, and a single axle under the centre of mass carr
 :func:`vsoil.vehicle.vehicle_from_config` does for the quarter car. The wheel load for the
 contact patch is then the statics of the body on its springs in series (k_susp, k_tire),
 plus the unsprung weight m_w g; for the statically determinate layouts it is again the share.
+
+Wayside field (:func:`machine_wayside`): the contact forces of every wheel, per uncorrelated
+input component, drive Lamb's point load from each wheel's position, summed coherently
+(:mod:`vsoil.machine_field`), on the receiver grid and at the named receivers of the case's
+``wayside:`` block (the quarter car's keys), with the DIN 4150-3 screening per receiver row and
+per named receiver.
+
+Operator's sweep (:func:`machine_grid_sweep`, ``machine.sweep``): a grid over the inflation
+pressure of every tyre, a payload on the body and the speed; per point z_rms per wheel, a_w at
+the seat and the PPV at ``ppv_distance`` from the path with its DIN 4150-3 screening. The rut
+after the whole machine comes from a time-domain passage; until
+``vsoil.study.machine_passage.rut_after_machine`` exists (:func:`rut_after_machine_hook`) the
+sweep has no rut and its figure shows z_rms, the frequency-domain dynamic sinkage.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
+from .. import assessment, machine_field, tyre
 from .. import machine as mc
-from .. import tyre
 from .._docstrings import expand_module
 from ..vehicle import suspension_damping, suspension_stiffness
 from .config import ConfigError, case_frequencies, validate_case
 from .stages import characterize_case
+from .wayside import _axis
 
 #: Relative residual of the equal-support statics above which the body is not supported
 #: (e.g. every axle on one side of the centre of mass).
@@ -219,6 +235,53 @@ def check_machine_case(case, fail):
                      "tyre's inflation_pressure (give it instead)")
         for p in pressures:
             machine_from_case(_at_pressure(case, p), fail)
+    grid = case["machine"].get("sweep")
+    if grid is not None:
+        _check_grid(case, grid, fail)
+    _check_receivers(case, fail)
+
+
+def _check_receivers(case, fail):
+    """Named wayside receivers outside every wheel's track (the machine would drive over them)."""
+    machine, _ = machine_from_case(case, fail)
+    pos, radii = machine.positions(), machine.radii()
+    for name, (_, ry) in case["wayside"]["receivers"].items():
+        for (_, yw), r in zip(pos, radii):
+            if abs(ry - yw) < r:
+                fail(f"wayside.receivers.{name}", f"y = {ry} m lies in the track of a wheel at y = {yw:g} m "
+                     f"(patch radius {r:.3g} m): the machine drives over it")
+    grid = case["machine"].get("sweep")
+    if grid is not None:
+        d = grid["ppv_distance"]
+        if np.any(np.abs(d - pos[:, 1]) < radii):
+            fail("machine.sweep.ppv_distance", f"{d} m lies in the track of a wheel: the machine drives over "
+                 "the receiver")
+
+
+def _check_grid(case, grid, fail):
+    """machine.sweep: pressures increasing, every tyre by pressure, each grid point a valid machine."""
+    if "inflation_sweep" in case["machine"]:
+        fail("machine.sweep", "give either machine.sweep or machine.inflation_sweep, not both (the sweep's "
+             "inflation_pressure axis is the inflation sweep)")
+    for key in ("inflation_pressure", "payload", "speed"):
+        values = grid.get(key)
+        if values is not None and sorted(set(values)) != list(values):
+            fail(f"machine.sweep.{key}", f"{values}: the values must be distinct and increasing")
+    for name, ax in case["machine"]["axles"].items():
+        if "inflation_pressure" not in ax:
+            fail("machine.sweep.inflation_pressure", f"axle {name!r} has a contact_radius; the sweep sets every "
+                 "tyre's inflation_pressure (give it instead)")
+        if "wheel_load" in ax and any(m != 0 for m in grid["payload"]):
+            fail("machine.sweep.payload", f"axle {name!r} gives wheel_load, which the payload would not change "
+                 "(leave the wheel loads to the statics)")
+    from .config import check_speed
+
+    for v in _grid_axes(case)[2]:
+        check_speed({**case, "speed": float(v)}, lambda key, reason: fail(f"machine.sweep.{key}", reason))
+    machine, _ = machine_from_case(case, fail)
+    for p in grid["inflation_pressure"]:
+        for m in grid["payload"]:
+            machine_from_case(_grid_point(case, machine, p, m, case["speed"]), fail)
 
 
 def _at_pressure(case, pressure):
@@ -229,7 +292,37 @@ def _at_pressure(case, pressure):
     return out
 
 
-def machine_solution(case, soil=None, receptance_method="fast"):
+def _grid_axes(case):
+    """(pressures [Pa], payloads [kg], speeds [m/s]) of ``machine.sweep``."""
+    grid = case["machine"]["sweep"]
+    return (np.asarray(grid["inflation_pressure"], float), np.asarray(grid["payload"], float),
+            np.asarray(grid.get("speed", [case["speed"]]), float))
+
+
+def _grid_point(case, machine, pressure, payload, speed):
+    """The case at one sweep point: every tyre at ``pressure`` [Pa], ``payload`` [kg] on the body at the
+    centre of mass (inertias scaled with the mass: same radii of gyration), ``speed`` [m/s]; the
+    suspensions keep the base machine's springs and dampers (its k_susp, C_susp)."""
+    spec = {k: v for k, v in case["machine"].items() if k not in ("sweep", "inflation_sweep")}
+    mass = float(spec["body_mass"])
+    factor = (mass + float(payload)) / mass
+    spec["body_mass"] = mass + float(payload)
+    for key in ("pitch_inertia", "roll_inertia"):
+        if key in spec:
+            spec[key] = float(spec[key]) * factor
+    first = {}
+    for (_, axle, _, _), wheel in zip(_wheel_layout(case["machine"], _raise), machine.wheels):
+        first.setdefault(axle, wheel)
+    suspension = ("suspension_frequency", "suspension_damping_ratio", "suspension_stiffness", "suspension_damping")
+    spec["axles"] = {name: {**{k: v for k, v in ax.items() if k not in suspension},
+                            "suspension_stiffness": first[name].suspension_stiffness,
+                            "suspension_damping": first[name].suspension_damping,
+                            "inflation_pressure": float(pressure)}
+                     for name, ax in case["machine"]["axles"].items()}
+    return {**case, "speed": float(speed), "machine": spec}
+
+
+def machine_solution(case, soil=None, receptance_method="fast", ground=None):
     """Run :func:`vsoil.machine.solve` for a validated machine case.
 
     Parameters
@@ -237,6 +330,9 @@ def machine_solution(case, soil=None, receptance_method="fast"):
     case : mapping
         Validated case with a ``machine`` block.
     {stage_options}
+    ground : vsoil.machine.GroundCoupling, optional
+        Ground compliance built for the same frequency grid and contacts (e.g. the
+        ``solution.ground`` of the same machine at another speed).
 
     Returns
     -------
@@ -258,7 +354,8 @@ def machine_solution(case, soil=None, receptance_method="fast"):
     solution = mc.solve(case_frequencies(case), machine=machine, soil=soil, speed=speed,
                         roughness_params=case["roughness"], sinkage_band=case["sinkage_band"],
                         coherence=coherence, receptance_method=receptance_method,
-                        loss_factor_form=case["soil"]["loss_factor_form"], cross=spec["ground_cross"])
+                        loss_factor_form=case["soil"]["loss_factor_form"], cross=spec["ground_cross"],
+                        ground=ground)
     return solution, machine, loads
 
 
@@ -297,8 +394,260 @@ def inflation_sweep(case, soil=None, receptance_method="fast"):
     return pressure, np.array(z_rms), np.array(a_w), np.array(radius)
 
 
+@dataclass(frozen=True)
+class MachineWayside:
+    """The machine's wayside field: maps, band spectra and DIN 4150-3 screening.
+
+    Parameters
+    ----------
+    map : vsoil.farfield.WaysideMap
+        Maps on the receiver grid (coherent sum of the contacts).
+    receivers : dict
+        Named receivers ``name -> (x, y)`` [m].
+    bands : dict
+        1/3-octave spectra at the receivers (:func:`vsoil.machine_field.machine_band_spectra`).
+    dominant_frequency : numpy.ndarray
+        Frequency of the largest velocity PSD per receiver row, machine abreast [Hz].
+    din_guideline : numpy.ndarray
+        DIN 4150-3 guide value per row [mm/s].
+    din_ratio : numpy.ndarray
+        Worst PPV over x / guide value, per row [-].
+    receiver_ppv : numpy.ndarray
+        PPV at each named receiver over the grid's passage [m/s].
+    receiver_frequency : numpy.ndarray
+        Dominant frequency at each named receiver [Hz].
+    receiver_checks : list of vsoil.assessment.Din4150_3Check
+        DIN 4150-3 check at each named receiver.
+    loss_factor : float
+        Low-strain loss factor used [-].
+    building_class : int
+        DIN 4150-3 building class.
+    """
+
+    map: object
+    receivers: dict
+    bands: dict
+    dominant_frequency: np.ndarray
+    din_guideline: np.ndarray
+    din_ratio: np.ndarray
+    receiver_ppv: np.ndarray
+    receiver_frequency: np.ndarray
+    receiver_checks: list
+    loss_factor: float
+    building_class: int
+
+
+def _field_inputs(case, solution, machine, soil):
+    """Band frequencies, force amplitudes per sqrt(Hz) and the keywords of vsoil.machine_field."""
+    way = case["wayside"]
+    f = solution.frequency
+    band = (f >= way["f_min"]) & (f <= way["f_max"])
+    amp = solution.F[:, :, band] / np.sqrt(2.0 * solution.delta_f[band])
+    pos = machine.positions()
+    kw = dict(wheel_x=pos[:, 0], wheel_y=pos[:, 1], c_p=float(soil.c_p), c_s=float(soil.c_s),
+              rho=float(soil.rho), eta=float(way["loss_factor"]), min_distance=machine.radii())
+    return f[band], amp, kw
+
+
+def _din_frequency(f_dom):
+    """Dominant frequency within DIN 4150-3 Table 1's 1-100 Hz [Hz]."""
+    return np.clip(f_dom, 1.0, 100.0)
+
+
+def machine_wayside(case, solution, machine, soil):
+    """Compute the wayside field of a solved machine case: maps, receivers, DIN 4150-3 screening.
+
+    The case's ``wayside`` block (the quarter car's keys, config/README.md) gives the grid, the
+    receivers, the band, the loss factor and the building class. The machine's reference point
+    (its centre of mass) passes from ``wayside.x.min`` to ``wayside.x.max``.
+
+    Parameters
+    ----------
+    case : mapping
+        Validated machine case.
+    solution : vsoil.machine.MachineSolution
+        Its solution (:func:`machine_solution`).
+    machine : vsoil.machine.Machine
+        The machine solved.
+    soil : vsoil.soil.SoilProperties
+        Soil properties of the case.
+
+    Returns
+    -------
+    MachineWayside
+        Maps, spectra and the DIN 4150-3 screening.
+    """
+    way = case["wayside"]
+    f, amp, kw = _field_inputs(case, solution, machine, soil)
+    x, y = _axis(way["x"]), _axis(way["y"])
+    passage = (float(x[0]), float(x[-1]))
+    wmap = machine_field.machine_wayside_map(x, y, f, amp, speed=case["speed"], **kw)
+    receivers = {name: tuple(map(float, xy)) for name, xy in way["receivers"].items()}
+    bands = machine_field.machine_band_spectra(receivers, f, amp, **kw, passage=passage)
+    cls = int(way["building_class"])
+    f_dom = _din_frequency(machine_field.machine_dominant_frequency(np.zeros(y.size), y, f, amp, **kw))
+    guide = assessment.din4150_3_guideline(f_dom, cls)
+    rx = np.array([xy[0] for xy in receivers.values()])
+    ry = np.array([xy[1] for xy in receivers.values()])
+    r_ppv = np.array([machine_field.machine_wayside_map([a], [b], f, amp, speed=case["speed"], passage=passage,
+                                                        estimate_interpolation_error=False, **kw).ppv[0, 0]
+                      for a, b in zip(rx, ry)])
+    r_f = _din_frequency(machine_field.machine_dominant_frequency(np.zeros(ry.size), ry, f, amp, **kw))
+    checks = [assessment.din4150_3_check(v * 1e3, fd, cls) for v, fd in zip(r_ppv, r_f)]
+    return MachineWayside(map=wmap, receivers=receivers, bands=bands, dominant_frequency=f_dom,
+                          din_guideline=guide, din_ratio=wmap.ppv.max(axis=0) * 1e3 / guide, receiver_ppv=r_ppv,
+                          receiver_frequency=r_f, receiver_checks=checks, loss_factor=float(way["loss_factor"]),
+                          building_class=cls)
+
+
+#: Passage of the sweep's PPV receiver, abreast of its centre (as the quarter car's sweep) [m].
+SWEEP_PASSAGE = (-30.0, 30.0)
+
+
+def ppv_at_distance(case, solution, machine, soil, distance):
+    """Compute the PPV and its DIN 4150-3 screening at ``distance`` from the path, abreast of the passage centre.
+
+    Parameters
+    ----------
+    case : mapping
+        Validated machine case (its ``wayside`` band, loss factor and building class).
+    solution : vsoil.machine.MachineSolution
+        Its solution.
+    machine : vsoil.machine.Machine
+        The machine solved.
+    soil : vsoil.soil.SoilProperties
+        Soil properties of the case.
+    distance : float
+        Receiver distance y from the path, left side (y > 0) [m].
+
+    Returns
+    -------
+    vsoil.assessment.Din4150_3Check
+        PPV [mm/s] over a :data:`SWEEP_PASSAGE` passage, its dominant frequency [Hz],
+        the guide value and the ratio.
+    """
+    f, amp, kw = _field_inputs(case, solution, machine, soil)
+    ppv = machine_field.machine_wayside_map([0.0], [float(distance)], f, amp, speed=case["speed"],
+                                            passage=SWEEP_PASSAGE, estimate_interpolation_error=False, **kw).ppv
+    f_dom = _din_frequency(machine_field.machine_dominant_frequency([0.0], [float(distance)], f, amp, **kw))[0]
+    return assessment.din4150_3_check(float(ppv[0, 0]) * 1e3, f_dom, case["wayside"]["building_class"])
+
+
+@dataclass(frozen=True)
+class MachineGrid:
+    """The operator's sweep over inflation pressure x payload x speed (``machine.sweep``).
+
+    Parameters
+    ----------
+    pressure : numpy.ndarray
+        Inflation pressures of every tyre [Pa].
+    payload : numpy.ndarray
+        Payloads on the body [kg].
+    speed : numpy.ndarray
+        Speeds [m/s].
+    z_rms : numpy.ndarray
+        RMS dynamic sinkage per passage, (pressure, payload, speed, wheel) [m].
+    a_w : numpy.ndarray
+        ISO 2631-1 a_w at the seat, (pressure, payload, speed) [m/s^2].
+    ppv : numpy.ndarray
+        PPV at ``distance`` [m/s].
+    dominant_frequency : numpy.ndarray
+        Its dominant frequency [Hz].
+    din_ratio : numpy.ndarray
+        PPV / DIN 4150-3 guide value [-].
+    contact_radius : numpy.ndarray
+        Contact radii, (pressure, payload, speed, wheel) [m].
+    distance : float
+        Receiver distance of the PPV [m].
+    rut : numpy.ndarray or None
+        Rut depth after the machine, (pressure, payload, speed) [m], from
+        :func:`rut_after_machine_hook`'s function; None until it exists.
+    """
+
+    pressure: np.ndarray
+    payload: np.ndarray
+    speed: np.ndarray
+    z_rms: np.ndarray
+    a_w: np.ndarray
+    ppv: np.ndarray
+    dominant_frequency: np.ndarray
+    din_ratio: np.ndarray
+    contact_radius: np.ndarray
+    distance: float
+    rut: np.ndarray | None
+
+
+def rut_after_machine_hook():
+    """Return ``vsoil.study.machine_passage.rut_after_machine`` if that module exists, else None.
+
+    The slot for the rut depth after the whole machine (a time-domain passage of all
+    wheels): :func:`machine_grid_sweep` calls it as ``rut(point_case, soil=soil)`` per grid
+    point and expects the rut depth [m] (a float; an array is reduced by its maximum).
+
+    Returns
+    -------
+    callable or None
+        The rut function, or None while the module does not exist.
+    """
+    try:
+        from .machine_passage import rut_after_machine
+    except ModuleNotFoundError as exc:
+        if exc.name != f"{__package__}.machine_passage":
+            raise
+        return None
+    return rut_after_machine
+
+
+def machine_grid_sweep(case, soil=None, receptance_method="fast", rut=None):
+    """Solve a machine case at every point of ``machine.sweep``: pressure x payload x speed.
+
+    Each point (:func:`_grid_point`): every tyre at the pressure (the patch from the
+    static load, A = W/(p_i + p_c)), the payload on the body at the centre of mass (the
+    statics give the new wheel loads, hence the patches), the base machine's suspension
+    springs and dampers, and the speed (roughness input and passage time). The ground
+    compliance is built once per pressure and payload and reused across the speeds.
+
+    Parameters
+    ----------
+    case : mapping
+        Validated machine case with ``machine.sweep``.
+    {stage_options}
+    rut : callable, optional
+        ``rut(point_case, soil=soil)`` -> rut depth after the machine [m]
+        (:func:`rut_after_machine_hook`); None: no rut.
+
+    Returns
+    -------
+    MachineGrid
+        The sweep's measures on the grid.
+    """
+    soil = characterize_case(case) if soil is None else soil
+    P, L, V = _grid_axes(case)
+    base, _ = machine_from_case(case)
+    n = base.n_wheels
+    z, r = np.empty((P.size, L.size, V.size, n)), np.empty((P.size, L.size, V.size, n))
+    a_w, ppv, f_dom, ratio = (np.empty((P.size, L.size, V.size)) for _ in range(4))
+    ruts = np.empty((P.size, L.size, V.size)) if rut is not None else None
+    distance = float(case["machine"]["sweep"]["ppv_distance"])
+    for i, p in enumerate(P):
+        for j, m in enumerate(L):
+            ground = None
+            for k, v in enumerate(V):
+                point = _grid_point(case, base, p, m, v)
+                sol, machine, _ = machine_solution(point, soil=soil, receptance_method=receptance_method,
+                                                   ground=ground)
+                ground = sol.ground
+                z[i, j, k], r[i, j, k], a_w[i, j, k] = sol.z_rms, machine.radii(), sol.a_w_driver
+                check = ppv_at_distance(point, sol, machine, soil, distance)
+                ppv[i, j, k], f_dom[i, j, k], ratio[i, j, k] = check.ppv * 1e-3, check.frequency, check.ratio
+                if ruts is not None:
+                    ruts[i, j, k] = float(np.max(rut(point, soil=soil)))
+    return MachineGrid(pressure=P, payload=L, speed=V, z_rms=z, a_w=a_w, ppv=ppv, dominant_frequency=f_dom,
+                       din_ratio=ratio, contact_radius=r, distance=distance, rut=ruts)
+
+
 def machine_stage(case, *, soil=None, receptance_method="fast"):
-    """Validate a machine case, solve it and return its ``xarray.Dataset``.
+    """Validate a machine case, solve it, compute its wayside field and sweeps; return its ``xarray.Dataset``.
 
     Parameters
     ----------
@@ -318,8 +667,10 @@ def machine_stage(case, *, soil=None, receptance_method="fast"):
     solution, machine, loads = machine_solution(case, soil=soil, receptance_method=receptance_method)
     sweep = (inflation_sweep(case, soil=soil, receptance_method=receptance_method)
              if "inflation_sweep" in case["machine"] else None)
+    grid = (machine_grid_sweep(case, soil=soil, receptance_method=receptance_method, rut=rut_after_machine_hook())
+            if "sweep" in case["machine"] else None)
     return machine_dataset(solution, machine, case, soil, wheel_names=wheel_names(case), loads=loads,
-                           sweep=sweep)
+                           sweep=sweep, wayside=machine_wayside(case, solution, machine, soil), grid=grid)
 
 
 # The docstrings' {key} lines are shared entries (vsoil._docstrings), filled in here.

@@ -347,8 +347,9 @@ def all_outputs():
         out += [f"{RESULTS}/{case}/wayside.nc", f"{REPORTS}/{case}/wayside_map.png",
                 f"{REPORTS}/{case}/wayside_attenuation.png"]
     for case in MACHINE_CASES:
-        out += [f"{RESULTS}/{case}/machine.nc", f"{REPORTS}/{case}/machine.png"]
-        if "inflation_sweep" in CASES[case]["machine"]:
+        out += [f"{RESULTS}/{case}/machine.nc", f"{REPORTS}/{case}/machine.png",
+                f"{REPORTS}/{case}/machine_wayside.png"]
+        if "inflation_sweep" in CASES[case]["machine"] or "sweep" in CASES[case]["machine"]:
             out.append(f"{REPORTS}/{case}/machine_pressure.png")
     for case in SURVEY_CASES:
         out += [f"{RESULTS}/{case}/survey.nc", f"{REPORTS}/{case}/dispersion.png",

@@ -1,6 +1,7 @@
 # The whole machine (docs/machine.md): cases with a `machine:` block instead of the quarter car.
 # Linear, frequency domain: contact forces per wheel, body bounce/pitch(/roll), ISO 2631-1 a_w at the
-# driver's seat, z_rms per wheel. These cases have no linear, wayside or passage stage.
+# driver's seat, z_rms per wheel, the wayside field of all contacts summed coherently (PPV map, DIN 4150-3
+# screening) and the operator's sweep. These cases have no linear, (quarter-car) wayside or passage stage.
 
 
 rule machine:
@@ -15,6 +16,12 @@ rule machine:
             category="Whole machine",
             subcategory="{case}",
         ),
+        wayside=report(
+            f"{REPORTS}/{{case}}/machine_wayside.png",
+            caption="../report/machine_wayside.rst",
+            category="Whole machine",
+            subcategory="{case}",
+        ),
     params:
         case=case_json,
     log:
@@ -25,7 +32,8 @@ rule machine:
         "../scripts/machine.py"
 
 
-# cases with machine.inflation_sweep: z_rms per wheel and a_w against the tyre pressure
+# cases with machine.sweep (rut or z_rms, a_w, PPV at ppv_distance against the tyre pressure, a line per payload
+# and speed) or machine.inflation_sweep (z_rms per wheel and a_w against the tyre pressure)
 rule machine_pressure:
     input:
         data=f"{RESULTS}/{{case}}/machine.nc",

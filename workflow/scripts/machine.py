@@ -1,4 +1,5 @@
-"""Whole-machine stage: multi-wheel linear solve of one machine case -> machine.nc, machine.png."""
+"""Whole-machine stage: multi-wheel linear solve, wayside field and sweeps of one machine case -> machine.nc,
+machine.png, machine_wayside.png."""
 
 import json
 import logging
@@ -6,8 +7,9 @@ import time
 
 from vsoil.io.datasets import machine_dataset, write_netcdf
 from vsoil.plots.linear import save
-from vsoil.plots.machine import machine_overview
-from vsoil.study.machine import inflation_sweep, machine_solution, wheel_names
+from vsoil.plots.machine import machine_overview, machine_wayside_map
+from vsoil.study.machine import (inflation_sweep, machine_grid_sweep, machine_solution, machine_wayside,
+                                 rut_after_machine_hook, wheel_names)
 from vsoil.study.stages import characterize_case
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
@@ -24,6 +26,22 @@ if "inflation_sweep" in case["machine"]:
     sweep = inflation_sweep(case, soil=soil)
     logging.info("inflation sweep of %d pressures in %.3f s; a_w = %s m/s^2", sweep[0].size,
                  time.perf_counter() - t0, ", ".join(f"{a:.4g}" for a in sweep[2]))
-ds = machine_dataset(solution, machine, case, soil, wheel_names=wheel_names(case), loads=loads, sweep=sweep)
+t0 = time.perf_counter()
+wayside = machine_wayside(case, solution, machine, soil)
+logging.info("wayside field of %d contacts on %d x %d receivers in %.3f s: max PPV %.4g mm/s, worst DIN 4150-3 "
+             "ratio %.3g, interpolation error %.2g; receivers %s", machine.n_wheels, wayside.map.x.size,
+             wayside.map.y.size, time.perf_counter() - t0, 1e3 * wayside.map.ppv.max(), wayside.din_ratio.max(),
+             wayside.map.interpolation_error,
+             ", ".join(f"{n} {1e3 * v:.4g} mm/s" for n, v in zip(wayside.receivers, wayside.receiver_ppv)))
+grid = None
+if "sweep" in case["machine"]:
+    t0 = time.perf_counter()
+    rut = rut_after_machine_hook()
+    grid = machine_grid_sweep(case, soil=soil, rut=rut)
+    logging.info("operator's sweep of %d points in %.3f s (rut: %s)", grid.a_w.size, time.perf_counter() - t0,
+                 "rut_after_machine" if rut is not None else "none, z_rms shown")
+ds = machine_dataset(solution, machine, case, soil, wheel_names=wheel_names(case), loads=loads, sweep=sweep,
+                     wayside=wayside, grid=grid)
 write_netcdf(ds, snakemake.output.data)
 save(machine_overview(ds, title=snakemake.wildcards.case), snakemake.output.figure)
+save(machine_wayside_map(ds, title=f"{snakemake.wildcards.case}: PPV of the whole machine"), snakemake.output.wayside)

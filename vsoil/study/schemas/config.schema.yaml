@@ -183,7 +183,7 @@ $defs:
         type: object
         additionalProperties: false
         required: [body_mass, pitch_inertia, body_extent, axles]
-        description: "Whole machine instead of vehicle + contact_radius (vsoil.machine, docs/machine.md): a rigid body with bounce, pitch and, with two tracks, roll on axles; ground coupling between the patches. Frequency domain only: the machine stage replaces the linear, wayside and passage stages of the case."
+        description: "Whole machine instead of vehicle + contact_radius (vsoil.machine, docs/machine.md): a rigid body with bounce, pitch and, with two tracks, roll on axles; ground coupling between the patches. Frequency domain only: the machine stage replaces the linear and passage stages of the case and computes the wayside field of all contacts (the wayside block)."
         properties:
           body_mass: {$ref: "#/$defs/positive", description: "Sprung (body) mass M [kg]."}
           pitch_inertia: {$ref: "#/$defs/positive", description: "Pitch moment of inertia about the centre of mass I_theta [kg m^2]."}
@@ -195,6 +195,16 @@ $defs:
           track_coherence: {enum: [isotropic, identical], default: isotropic, description: "Roughness of the second track: isotropic = partially coherent (Dodds & Robson 1973, vsoil.machine.isotropic_coherence), identical = the same profile as the first track."}
           ground_cross: {enum: [rayleigh_disk, centre, none], default: rayleigh_disk, description: "Ground coupling between the patches (vsoil.machine.ground_coupling): Lamb's point load with the Rayleigh disk factors, at the centre distance, or none."}
           inflation_sweep: {type: array, minItems: 2, maxItems: 16, items: {$ref: "#/$defs/positive"}, description: "Optional inflation pressures [Pa]: the machine stage also solves the machine with every tyre at each of them (all axles by inflation_pressure), for z_rms per wheel and a_w against the pressure (machine_pressure.png)."}
+          sweep:
+            type: object
+            additionalProperties: false
+            required: [inflation_pressure]
+            description: "The operator's sweep (vsoil.study.machine.machine_grid_sweep, machine_pressure.png): the machine solved on the grid inflation_pressure x payload x speed; per point z_rms per wheel, a_w at the seat and the PPV at ppv_distance with its DIN 4150-3 screening. Instead of inflation_sweep."
+            properties:
+              inflation_pressure: {type: array, minItems: 1, maxItems: 16, items: {$ref: "#/$defs/positive"}, description: "Inflation pressures of every tyre [Pa], distinct and increasing (all axles by inflation_pressure)."}
+              payload: {type: array, minItems: 1, maxItems: 8, items: {type: number, minimum: 0}, default: [0.0], description: "Payloads added to the body mass at the centre of mass [kg] (inertias scaled with the mass; the suspension keeps the base machine's springs and dampers)."}
+              speed: {type: array, minItems: 1, maxItems: 8, items: {$ref: "#/$defs/positive"}, description: "Speeds [m/s] (default: the case's speed)."}
+              ppv_distance: {$ref: "#/$defs/positive", default: 10.0, description: "Distance from the path of the sweep's PPV receiver, abreast of a +-30 m passage [m]."}
           axles:
             type: object
             minProperties: 1
