@@ -823,13 +823,17 @@ def _moment_tables(r, frequency, s_ff, eta_f, pars, chunk_rows, green=None):
             g2 = _green2(r[lo:lo + chunk_rows], frequency, eta_f, **pars)
         else:
             g2 = np.abs(np.asarray(green(r[lo:lo + chunk_rows], frequency))) ** 2
-        g2s = g2 * s_ff
-        m[0, lo:lo + chunk_rows] = np.trapezoid(g2s, frequency, axis=1)
-        g2s *= w2
-        m[1, lo:lo + chunk_rows] = np.trapezoid(g2s, frequency, axis=1)
-        g2s *= frequency**2
-        m[2, lo:lo + chunk_rows] = np.trapezoid(g2s, frequency, axis=1)
+        m[:, lo:lo + chunk_rows] = _psd_moments(g2 * s_ff, frequency, w2)
     return m
+
+
+def _psd_moments(psd, frequency, w2):
+    """int S df, int w^2 S df, int w^2 f^2 S df of displacement-PSD rows (``psd`` is overwritten)."""
+    m0 = np.trapezoid(psd, frequency, axis=1)
+    psd *= w2
+    m1 = np.trapezoid(psd, frequency, axis=1)
+    psd *= frequency**2
+    return m0, m1, np.trapezoid(psd, frequency, axis=1)
 
 
 def _sparse_table(v):

@@ -80,6 +80,13 @@ min_distance : float or array_like, optional
 switch_wavelengths : float, optional
     Exact/Rayleigh-only switch (see :func:`vsoil.farfield.hybrid_point_load`)
     [Rayleigh wavelengths].
+.. receivers_relative
+receiver_x : array_like
+    Receiver positions along the path from the machine's reference point (1-D) [m].
+receiver_y : array_like
+    Receiver positions across the path, same shape [m].
+{contacts}
+{ground}
 """)
 
 
@@ -153,12 +160,7 @@ def _moments(green, sx, sy, f, amp, wx, wy, rmin, chunk=256):
         for w in range(wx.size):
             g = green(np.maximum(np.hypot(px - wx[w], py - wy[w]), rmin[w]), f)
             u += g[None] * amp[:, w, None, :]
-        psd = np.sum(u.real**2 + u.imag**2, axis=0)
-        out[0, lo:lo + chunk] = np.trapezoid(psd, f, axis=1)
-        psd *= w2
-        out[1, lo:lo + chunk] = np.trapezoid(psd, f, axis=1)
-        psd *= f**2
-        out[2, lo:lo + chunk] = np.trapezoid(psd, f, axis=1)
+        out[:, lo:lo + chunk] = farfield._psd_moments(np.sum(u.real**2 + u.imag**2, axis=0), f, w2)
     return out
 
 
@@ -177,12 +179,7 @@ def coherent_displacement_psd(receiver_x, receiver_y, frequency, force_amplitude
 
     Parameters
     ----------
-    receiver_x : array_like
-        Receiver positions along the path from the machine's reference point (1-D) [m].
-    receiver_y : array_like
-        Receiver positions across the path, same shape [m].
-    {contacts}
-    {ground}
+    {receivers_relative}
 
     Returns
     -------
@@ -353,12 +350,7 @@ def machine_dominant_frequency(receiver_x, receiver_y, frequency, force_amplitud
 
     Parameters
     ----------
-    receiver_x : array_like
-        Receiver positions along the path from the machine's reference point (1-D) [m].
-    receiver_y : array_like
-        Receiver positions across the path, same shape [m].
-    {contacts}
-    {ground}
+    {receivers_relative}
 
     Returns
     -------
