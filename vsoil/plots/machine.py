@@ -183,7 +183,7 @@ def operator_sweep(pressure, payload, speed, sinkage, a_w, ppv, *, distance, rut
         ax.set_xlabel("Inflation pressure [bar]")
         ax.set_ylabel(ylabel)
         ax.grid(True, alpha=0.3)
-    axes[0].legend(fontsize=7)
+    axes[0].legend(fontsize=7, handlelength=3.5)
     if title:
         fig.suptitle(title)
     return fig
