@@ -30,10 +30,10 @@ position and the passage ends. Passage maxima are maxima over the grid nodes wit
 
 References
 ----------
-.. [Lamb1904] H. Lamb, Phil. Trans. R. Soc. Lond. A 203 (1904) 1-42.
-.. [Davenport1964] A. G. Davenport, Proc. Inst. Civ. Eng. 28 (1964) 187-196.
 .. [1] R. Hildebrand, E. Keskinen, J. A. Romero Navarrete, J. Terramechanics 45 (2008)
    121-136 (Section 4; App. C).
+.. [2] H. Lamb, Phil. Trans. R. Soc. Lond. A 203 (1904) 1-42.
+.. [3] A. G. Davenport, Proc. Inst. Civ. Eng. 28 (1964) 187-196.
 """
 
 from __future__ import annotations

@@ -17,6 +17,8 @@ rheology (Fig. A2)      ``euler_t_end / euler_dt`` steps S per dt   80 B, 16 us 
 wayside maps            ``wayside.x.points * y.points`` receivers   200 B, 1 ms per receiver
 passage                 ``length / dx`` samples                     20 kB, 40 ms per sample
 passage field           ``field_x * field_y * frames`` values       32 B, 2 us per value
+machine wayside         rows x (3 x.points + 400) x N x wheels      0.5 us each (coherent sum)
+machine sweep           points x N x wheels                         0.15 ms each
 sweep                   points (one job each)                       ``budget.jobs``
 ======================  ==========================================  ===================
 
@@ -91,6 +93,16 @@ def case_estimates(name, case):
     way = case["wayside"]
     receivers = _grid_points(way["x"]) * _grid_points(way["y"])
     out.append(Estimate(f"wayside {name}", f"{where}.wayside.x/y.points", 200.0 * receivers, 1e-3 * receivers))
+    if "machine" in case:  # measured: 4 wheels 0.29 us, 8 wheels 0.36 us; 0.5 and 0.7 s per sweep point
+        wheels = sum(ax.get("tracks", 1) for ax in case["machine"]["axles"].values())
+        units = _grid_points(way["y"]) * (3 * _grid_points(way["x"]) + 400) * n_f * wheels
+        out.append(Estimate(f"machine wayside {name}", f"{where}.wayside.x/y.points", 64.0 * 256 * n_f,
+                            5e-7 * units))
+        grid = case["machine"].get("sweep")
+        if grid is not None:
+            points = len(grid["inflation_pressure"]) * len(grid["payload"]) * len(grid.get("speed", [0]))
+            out.append(Estimate(f"machine sweep {name}", f"{where}.machine.sweep", 2e3 * n_f * wheels,
+                                1.5e-4 * points * n_f * wheels))
     if "passage" in case:
         p = case["passage"]
         samples = p["length"] / p["dx"]
