@@ -1,7 +1,8 @@
 """The wayside field of a whole machine (vsoil.machine_field): the coherent sum of its contacts.
 
 - one wheel reproduces the quarter car's maps (vsoil.farfield.wayside_map, an independent
-  algorithm: 1-D distance table, range maxima) to the two methods' table/quadrature errors;
+  algorithm: 1-D distance table, range maxima) to the two methods' table/quadrature errors, and
+  the brute-force reference (vsoil.farfield.wayside_map_reference) to the spline's error;
 - two coincident identical wheels in phase: 4x the PSD (2x amplitude, 2x PPV) of one, and two in
   antiphase cancel;
 - far from two in-phase wheels at one frequency the circle average of the coherent PSD over the
@@ -38,6 +39,18 @@ def test_one_wheel_reproduces_the_quarter_car_map():
         assert np.max(np.abs(b / a - 1.0)) < tol, name
     assert got.mach == pytest.approx(ref.mach, rel=1e-12)
     assert got.interpolation_error < 2e-3
+
+
+def test_one_wheel_instantaneous_field_is_the_brute_force_reference():
+    """Against farfield.wayside_map_reference (the exact hybrid G at every distance, no table): the
+    residual of the test above is the quarter-car map's distance table, not the coherent sum."""
+    x, y = np.array([-10.0, 0.0, 25.0]), np.array([1.0, 7.5])
+    f, s = F[::3], S_FF[::3]
+    kw = dict(speed=5.56, **GROUND, eta=0.03, min_distance=0.178)
+    ref = farfield.wayside_map_reference(x, y, f, s, **kw, n_positions=3)
+    got = mf.machine_wayside_map(x, y, f, np.sqrt(s)[None], wheel_x=[0.0], wheel_y=[0.0], **kw)
+    for name in ("displacement_rms", "velocity_rms"):  # measured 1.4e-8 (wayside_map's table: 2.7e-6)
+        assert np.max(np.abs(getattr(got, name) / ref[name] - 1.0)) < 1e-7, name
 
 
 def test_coincident_wheels_in_phase_give_four_times_the_psd():
