@@ -87,6 +87,14 @@ receiver_y : array_like
     Receiver positions across the path, same shape [m].
 {contacts}
 {ground}
+.. receivers_in
+Parameters
+----------
+{receivers_relative}
+
+Returns
+-------
+numpy.ndarray
 """)
 
 
@@ -177,13 +185,7 @@ def coherent_displacement_psd(receiver_x, receiver_y, frequency, force_amplitude
     :math:`S_u(f) = \sum_c |\sum_w G(r_w, f) A_{w,c}(f)|^2` (module docstring), G the
     hybrid point load with App. C damping, the machine's reference point at the origin.
 
-    Parameters
-    ----------
-    {receivers_relative}
-
-    Returns
-    -------
-    numpy.ndarray
+    {receivers_in}
         One-sided vertical displacement PSD, shape (n_receivers, n_f) [m^2/Hz].
     """
     f, amp, wx, wy, rmin = _inputs(frequency, force_amplitude, wheel_x, wheel_y, min_distance)
@@ -348,13 +350,7 @@ def machine_dominant_frequency(receiver_x, receiver_y, frequency, force_amplitud
                                switch_wavelengths=None):
     """Compute the frequency of the largest velocity PSD (2 pi f)^2 S_u at receivers (DIN 4150-3 line).
 
-    Parameters
-    ----------
-    {receivers_relative}
-
-    Returns
-    -------
-    numpy.ndarray
+    {receivers_in}
         Dominant frequency per receiver, one of ``frequency`` [Hz].
     """
     f = positive("frequency", frequency)
