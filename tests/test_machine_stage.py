@@ -57,6 +57,9 @@ def _tractor(**axle_extra):
 @pytest.fixture
 def small_ref_case(ref_case):
     ref_case["frequency"]["points"] = 400
+    # a small wayside grid: the machine stage computes the machine's wayside field too
+    # (tests/test_machine_wayside_stage.py checks it)
+    ref_case["wayside"] = {"x": {"min": -20.0, "max": 20.0, "points": 5}, "y": {"min": 2.0, "max": 20.0, "points": 3}}
     return ref_case
 
 
