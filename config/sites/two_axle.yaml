@@ -2,8 +2,11 @@
 # the whole machine (vsoil.machine, docs/machine.md) instead of the quarter car.
 #   snakemake -j2 --configfile config/sites/two_axle.yaml
 # A machine case runs the soil characterization, the machine stage
-# (results/two_axle/tractor/machine.nc, reports/two_axle/tractor/machine.png) and, with its passage
-# block, the time-domain machine passage (machine_passage.nc, machine_passage.png: the rut after each axle).
+# (results/two_axle/tractor/machine.nc, reports/two_axle/tractor/machine.png): the solve, the wayside
+# field of all four contacts summed coherently (machine_wayside.png, DIN 4150-3 screening) and the
+# operator's sweep over inflation pressure x ballast x speed (machine_pressure.png), and, with its
+# passage block, the time-domain machine passage (machine_passage.nc, machine_passage.png: the rut
+# after each axle; machine_passage.rrd, its rerun recording).
 study: two_axle
 description: >
   A two-axle, four-wheel tractor (about 6.4 t) at 20 km/h on the very soft Ledsgard clay of the
@@ -26,7 +29,11 @@ cases:
       body_extent: [-1.8, 2.6]   # m from the centre of mass: rear hitch to front weights
       track_width: 1.8           # m
       driver_seat: [-0.5, 0.0]   # m, over the rear axle, on the centre line
-      inflation_sweep: [0.8e5, 1.2e5, 1.6e5, 2.0e5]   # Pa, every tyre: machine_pressure.png
+      sweep:                     # the operator's sweep: machine_pressure.png
+        inflation_pressure: [0.8e5, 1.2e5, 1.6e5, 2.0e5]   # Pa, every tyre
+        payload: [0.0, 1500.0]   # kg of ballast on the body at the centre of mass (illustrative)
+        speed: [2.78, 5.56]      # m/s (10 and 20 km/h)
+        ppv_distance: 10.0       # m from the path
       axles:
         front:
           x: 1.5                 # m ahead of the centre of mass
@@ -54,10 +61,12 @@ cases:
       n_filtered: 5.0
     frequency: {min: 0.1, max: 1000.0, points: 2000}
     sinkage_band: [0.1, 150.0]   # Hz
+    wayside:                     # the quarter car's keys; rows from 2 m: outside the tracks (y = +-0.9 m)
+      y: {min: 2.0, max: 40.0, points: 20}   # m
     rheology: {a: 1.716e-5, B: 1.716e-5, m: 0.5}   # = ref_clay's (App. A): the machine passage compacts
     passage:                     # time-domain machine passage (vsoil.machine_passage, docs/machine.md)
       length: 50.0               # m
-      dx: 0.02                   # m (278 Hz at 20 km/h)
+      dx: 0.01                   # m (556 Hz at 20 km/h, 278 Hz at 10 km/h: the sweep's speeds)
       seed: 2008
       static_load: hardening     # W + F in the law, bounded by the Proctor maximum (eq 1)
       steps_per_patch: 40        # steps per front-patch passage time 2r/V (h = 1.65 ms)
