@@ -87,7 +87,7 @@ def test_quaternions_pitch_nose_up_and_roll_left_up():
 
 
 def test_machine_recording_round_trip(tractor, tmp_path):
-    case, r, field, ds = tractor
+    _, r, _, ds = tractor
     assert "ground_velocity" in ds and ds["peak_ground_velocity"].dims == ("grid_y", "grid_x")
     assert_allclose(ds["wheel_y"].values, r.wheel_xy[:, 1])
     path = write_machine_recording(ds, tmp_path / "m.rrd")

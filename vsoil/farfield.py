@@ -106,6 +106,14 @@ eta : float, array_like or callable, optional
 switch_wavelengths : float, optional
     Exact/Rayleigh-only switch distance (see :func:`hybrid_point_load`)
     [Rayleigh wavelengths].
+.. field_frames_ground
+frame_times : 1-D array
+    Times of the frames [s], within the record.
+{half_space}
+.. field_numerics
+chunk : int
+    Frequencies per matrix product.
+{switch_wavelengths}
 """)
 
 __all__ = [
@@ -1338,23 +1346,13 @@ def wayside_field(result, grid_x, grid_y, frame_times, *, c_p, c_s, rho, band=No
         from x = 0).
     grid_y : 1-D array
         Receiver offsets from the path [m].
-    frame_times : 1-D array
-        Times of the frames [s], within the record.
-    c_p : float
-        P-wave speed of the soil [m/s].
-    c_s : float
-        S-wave speed of the soil [m/s].
-    rho : float
-        Soil density [kg/m^3].
+    {field_frames_ground}
     band : (f_lo, f_hi), optional
         Frequencies kept [Hz] (default all but DC, up to the Nyquist frequency).
     r_min : float, optional
         Smallest source distance [m] (default the contact radius; the point-load
         field is singular at r = 0).
-    chunk : int
-        Frequencies per matrix product.
-    switch_wavelengths : float, optional
-        Near/far switch distance of :func:`hybrid_point_load` [Rayleigh wavelengths].
+    {field_numerics}
 
     Returns
     -------
@@ -1401,23 +1399,13 @@ def moving_sources_field(time, source_x, source_y, contact_force, grid_x, grid_y
         Receiver coordinates along the path [m].
     grid_y : 1-D array
         Receiver lateral coordinates [m].
-    frame_times : 1-D array
-        Times of the frames [s], within the record.
-    c_p : float
-        P-wave speed of the soil [m/s].
-    c_s : float
-        S-wave speed of the soil [m/s].
-    rho : float
-        Soil density [kg/m^3].
+    {field_frames_ground}
     r_min : float
         Smallest source distance [m] (the contact radius: the point-load field is
         singular at r = 0).
     band : (f_lo, f_hi), optional
         Frequencies kept [Hz] (default all but DC, up to the Nyquist frequency).
-    chunk : int
-        Frequencies per matrix product.
-    switch_wavelengths : float, optional
-        Near/far switch distance of :func:`hybrid_point_load` [Rayleigh wavelengths].
+    {field_numerics}
 
     Returns
     -------

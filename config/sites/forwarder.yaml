@@ -32,6 +32,7 @@ cases:
         payload: [0.0, 6000.0, 12000.0]   # kg of logs, on the body at the centre of mass (illustrative)
         speed: [1.0, 2.0]        # m/s (3.6 and 7.2 km/h)
         ppv_distance: 10.0       # m from the path
+        rut_length: 12.0         # m of time-domain passage per point: the rut after the machine
       axles:                     # two bogies: axles 1.5 m apart around x = +1.6 m and x = -2.4 m
         front_1: &bogie_axle
           x: 2.35                # m ahead of the centre of mass
@@ -56,3 +57,12 @@ cases:
     sinkage_band: [0.1, 150.0]   # Hz
     wayside:                     # the quarter car's keys; rows from 2 m: outside the tracks (y = +-1.1 m)
       y: {min: 2.0, max: 40.0, points: 20}   # m
+    rheology: {a: 1.716e-5, B: 1.716e-5, m: 0.5}   # = ref_clay's (App. A): the machine passage compacts
+    passage:                     # time-domain machine passage (vsoil.machine_passage, docs/machine.md section 9)
+      length: 30.0               # m
+      dx: 0.004                  # m (375 Hz at 1.5 m/s, 250 Hz at the sweep's 1 m/s)
+      seed: 2008
+      static_load: hardening     # W + F in the law, bounded by the Proctor maximum (eq 1)
+      steps_per_patch: 40        # steps per patch passage time 2r/V
+      field_x: [-20.0, 50.0, 36] # m, the wayside field of all eight contacts
+      field_band: [0.5, 80.0]    # Hz

@@ -24,8 +24,6 @@ the conventions of :mod:`vsoil.io.recording` (headless, deterministic ids, the
 
 from __future__ import annotations
 
-import json
-import math
 import os
 from pathlib import Path
 
@@ -43,6 +41,7 @@ from .recording import (
     _duration,
     _units,
     _upward,
+    checked_exaggeration,
     default_field_scale,
     default_recording_id,
     field_reference,
@@ -188,9 +187,7 @@ def write_machine_recording(machine_ds, path, *, application_id="vsoil", recordi
     _check(machine_ds)
     ds = machine_ds
     path = Path(path)
-    ex = float(exaggeration)
-    if not math.isfinite(ex) or ex <= 0:
-        raise ValueError("exaggeration must be a finite positive number")
+    ex = checked_exaggeration(exaggeration)
     case, seed = ds.attrs.get("case", "{}"), ds.attrs.get("seed", "")
     recording_id = default_recording_id(case, f"machine|{seed}") if recording_id is None else recording_id
     names = [str(n) for n in ds["wheel"].values]

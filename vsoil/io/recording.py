@@ -84,6 +84,25 @@ _NAMESPACE = uuid.UUID("6f1c2b7e-3c1f-4b8e-9a51-9d2f0e4c7a10")
 # --------------------------------------------------------------------------------------
 # small helpers
 # --------------------------------------------------------------------------------------
+def checked_exaggeration(value) -> float:
+    """Return a vertical display factor as a float, refusing a non-finite or non-positive one.
+
+    Parameters
+    ----------
+    value : float
+        Vertical exaggeration of the drawn motions [-].
+
+    Returns
+    -------
+    float
+        ``value``.
+    """
+    value = float(value)
+    if not math.isfinite(value) or value <= 0:
+        raise ValueError("exaggeration must be a finite positive number")
+    return value
+
+
 def default_recording_id(case, seed) -> str:
     """Derive a deterministic recording id (a UUID5 string) from the case (JSON) and the seed.
 
@@ -593,9 +612,7 @@ def write_recording(
     _check(passage_ds)
     ds = passage_ds
     path = Path(path)
-    exaggeration = float(exaggeration)
-    if not math.isfinite(exaggeration) or exaggeration <= 0:
-        raise ValueError("exaggeration must be a finite positive number")
+    exaggeration = checked_exaggeration(exaggeration)
     case = ds.attrs.get("case", "{}")
     seed = ds.attrs.get("seed", "")
     if recording_id is None:
