@@ -27,7 +27,14 @@ def _set(d, dotted, value):
         d[leaf] = value
 
 
-_DELETE = object()
+class _Delete:
+    """The key is deleted; a fixed repr keeps the test ids the same in every process (pytest-xdist)."""
+
+    def __repr__(self):
+        return "<deleted>"
+
+
+_DELETE = _Delete()
 
 BAD_CASES = [
     # (key path inside cases.ref_clay, value, words the message must contain)
