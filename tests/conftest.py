@@ -18,3 +18,16 @@ def paper_study():
 @pytest.fixture
 def ref_case(paper_study):
     return copy.deepcopy(paper_study["cases"]["ref_clay"])
+
+
+#: Test files that run a Snakemake workflow or another long job, longest first. The README's
+#: command (``-n 2``; ``--dist loadfile --no-loadscope-reorder`` from pyproject's addopts) keeps
+#: each file on one worker (its module fixtures run once) and hands files out in collection
+#: order, so these start first and the many short files fill the other worker meanwhile.
+LONG_FIRST = ("test_robustness.py", "test_reproduction.py", "test_slurm.py", "test_workflow.py",
+              "test_invalid_corpus.py", "test_valid_configs_run.py", "test_docs_build.py")
+
+
+def pytest_collection_modifyitems(items):
+    rank = {name: i for i, name in enumerate(LONG_FIRST)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(LONG_FIRST)))
