@@ -3,8 +3,9 @@
 * kill-and-resume: ``kill -9`` of a running ``snakemake -j2`` (its whole process group),
   then the README's recovery (``snakemake --unlock``; ``snakemake -j2 --rerun-incomplete``)
   gives the same numbers as an uninterrupted run, and no ``.*.tmp`` file is left;
-* determinism: two clean runs in two directories give identical netCDF values, identical
-  figure PNG bytes and tables, and ``rerun rrd compare``-equal passage recordings;
+* determinism: two runs in two directories (the killed-and-resumed one and a clean one) give
+  identical netCDF values, identical figure PNG bytes and tables, and ``rerun rrd compare``-equal
+  passage recordings (the same checks on two clean runs are ``slow``: a third run of the study);
 * the HTML report (``snakemake --report``) names every figure and renders to a non-blank
   page in headless Chromium.
 
@@ -398,6 +399,8 @@ def test_kill9_recovery_leaves_nothing_to_do(resumed):
 
 def test_kill9_recovery_matches_uninterrupted_run(resumed, clean_a):
     assert resumed["rerun"].returncode == 0, "recovery failed (see test_kill9_then_documented_recovery_succeeds)"
+    assert _existing(clean_a["dir"]) == EXPECTED
+    assert _tmp_files(clean_a["dir"]) == [], f"temporary files left by a clean run: {_tmp_files(clean_a['dir'])}"
     assert _output_files(resumed["dir"]) == _output_files(clean_a["dir"])
     _assert_same_netcdf(clean_a["dir"], resumed["dir"], "killed+resumed vs uninterrupted",
                         since=resumed["started"])
@@ -417,7 +420,14 @@ def test_kill9_recovery_recording_matches(resumed, clean_a):
 # ---------------------------------------------------------------------------------------
 # 2. determinism: two clean runs
 # ---------------------------------------------------------------------------------------
+# A third full run of the study (clean_b) for these: marked slow (VSOIL_SLOW=1). The default run
+# keeps the same comparisons between two directories: the killed-and-resumed run against clean_a
+# (bitwise netCDF values and attributes, PNG and CSV bytes, `rerun rrd compare`) above.
+SLOW = pytest.mark.skipif(not os.environ.get("VSOIL_SLOW"), reason="a third run of the study: set VSOIL_SLOW=1")
 
+
+@pytest.mark.slow
+@SLOW
 def test_two_clean_runs_same_outputs(clean_a, clean_b, record_property):
     record_property("clean_run_a_s", round(clean_a["seconds"], 1))
     record_property("clean_run_b_s", round(clean_b["seconds"], 1))
@@ -427,20 +437,28 @@ def test_two_clean_runs_same_outputs(clean_a, clean_b, record_property):
         assert _tmp_files(d) == [], f"temporary files left by a clean run: {_tmp_files(d)}"
 
 
+@pytest.mark.slow
+@SLOW
 def test_two_clean_runs_identical_netcdf(clean_a, clean_b):
     _assert_same_netcdf(clean_a["dir"], clean_b["dir"], "clean run A vs clean run B", since=clean_a["started"])
 
 
+@pytest.mark.slow
+@SLOW
 def test_two_clean_runs_identical_figure_bytes(clean_a, clean_b):
     _assert_same_bytes(clean_a["dir"], clean_b["dir"], (".png",), "clean run A vs clean run B",
                        since=clean_a["started"])
 
 
+@pytest.mark.slow
+@SLOW
 def test_two_clean_runs_identical_tables(clean_a, clean_b):
     _assert_same_bytes(clean_a["dir"], clean_b["dir"], (".csv",), "clean run A vs clean run B",
                        since=clean_a["started"])
 
 
+@pytest.mark.slow
+@SLOW
 def test_two_clean_runs_equal_recordings(clean_a, clean_b):
     rel = f"{RESULTS}/clay/passage.rrd"
     _rrd_compare(clean_a["dir"] / rel, clean_b["dir"] / rel)
