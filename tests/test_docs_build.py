@@ -3,7 +3,8 @@
 Runs ``sphinx-build -W --keep-going -b html docs <tmp>`` in a subprocess. Sphinx,
 numpydoc and myst-parser come with the ``docs`` extra (``pip install -e '.[docs]'``), not
 with ``test``: the build takes 25-30 s of CPU (one to one and a half minutes on a loaded
-2-core machine), so the test skips where they are not installed.
+2-core machine), so the test skips where they are not installed, and in CI, where ``.ci/run`` has just run the
+same build (it sets ``VSOIL_DOCS_BUILT_BY_CI=1``).
 """
 
 from __future__ import annotations
@@ -21,6 +22,8 @@ for module in ("sphinx", "numpydoc", "myst_parser"):
     pytest.importorskip(module, reason=f"{module} not installed (pip install -e '.[docs]')")
 
 
+@pytest.mark.skipif(os.environ.get("VSOIL_DOCS_BUILT_BY_CI") == "1",
+                    reason="the same sphinx-build -W --keep-going ran in .ci/run just before the tests")
 def test_sphinx_build_has_no_warnings(tmp_path):
     env = dict(os.environ, PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""))
     proc = subprocess.run(
