@@ -24,8 +24,9 @@ def ref_case(paper_study):
 #: command (``-n 2``; ``--dist loadfile --no-loadscope-reorder`` from pyproject's addopts) keeps
 #: each file on one worker (its module fixtures run once) and hands files out in collection
 #: order, so these start first and the many short files fill the other worker meanwhile.
-LONG_FIRST = ("test_robustness.py", "test_reproduction.py", "test_slurm.py", "test_workflow.py",
-              "test_invalid_corpus.py", "test_valid_configs_run.py", "test_docs_build.py")
+LONG_FIRST = ("test_reproduction.py", "test_robustness.py", "test_slurm.py", "test_workflow.py",
+              "test_layered_stage.py", "test_docs_build.py", "test_claims.py", "test_invalid_corpus.py",
+              "test_sweep.py", "test_valid_configs_run.py", "test_machine_stage.py")
 
 
 def pytest_collection_modifyitems(items):
