@@ -37,7 +37,7 @@ import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import solve_ivp
+from scipy.integrate import BDF, LSODA, Radau
 from scipy.optimize import brentq, least_squares
 
 from ._docstrings import expand_module, library
@@ -416,6 +416,46 @@ def proctor_history(
     return _proctor_ode(a, B, m, M, v0, k, area, h, method, rtol, t_end, t_max, settle_tol, params)
 
 
+_ODE_METHODS = {"LSODA": LSODA, "Radau": Radau, "BDF": BDF}
+_EPS = float(np.finfo(float).eps)
+
+
+def _segment_to_reversal(solver_class, rhs, event, t0, z0, stop, rtol, atol, max_step):
+    """Integrate ``rhs`` from ``t0`` until the terminal ``event`` (direction -1) or ``stop``.
+
+    The step loop of ``scipy.integrate.solve_ivp`` with one terminal event of direction -1,
+    written out: the same solver steps, the same event test (g_old >= 0 >= g_new) and the
+    same Brent root on the dense output (xtol = rtol = 4 eps), so the same numbers, without
+    solve_ivp's per-step generic event bookkeeping (a quarter of a Proctor blow's run time).
+    Returns (t, z of shape (3, n), (t_event, z_event) or None when ``stop`` was reached);
+    raises ValueError where solve_ivp would (event root not bracketed), RuntimeError if the
+    solver fails.
+    """
+    solver = solver_class(rhs, t0, z0, stop, rtol=rtol, atol=atol, max_step=max_step)
+    ts, ys = [t0], [z0]
+    g = event(t0, z0)
+    hit = None
+    while hit is None:
+        message = solver.step()
+        if solver.status == "failed":
+            raise RuntimeError(f"Proctor ODE solver failed: {message}")
+        t, y = solver.t, solver.y
+        g_new = event(t, y)
+        if g >= 0 and g_new <= 0:
+            sol = solver.dense_output()
+            t_old = solver.t_old
+            root = brentq(lambda s: event(s, sol(s)), t_old, t, xtol=4 * _EPS, rtol=4 * _EPS)
+            t = np.asarray([root])[-1]
+            hit = (root, sol(root))
+            y = sol(t)
+        g = g_new
+        ts.append(t)
+        ys.append(y)
+        if solver.status == "finished":
+            break
+    return np.array(ts), np.vstack(ys).T, hit
+
+
 def _proctor_ode(a, B, m, M, v0, k, area, h, method, rtol, t_end, t_max, settle_tol, params):
     ka = k / area  # [Pa/m]
     cfac = h * B * ka**m
@@ -426,7 +466,7 @@ def _proctor_ode(a, B, m, M, v0, k, area, h, method, rtol, t_end, t_max, settle_
     state = {"dir": 1.0}
 
     def rhs(t, z):
-        y, yd, ye = z
+        y, yd, ye = z.tolist()  # Python floats: the same IEEE arithmetic, without numpy-scalar overhead
         x = min(max(a * ka * ye, -700.0), 700.0)  # trial steps only; keeps sinh finite
         c = cfac * math.sinh(x)
         u = elastic_rate(yd, c, m, state["dir"])
@@ -446,21 +486,19 @@ def _proctor_ode(a, B, m, M, v0, k, area, h, method, rtol, t_end, t_max, settle_
     settled, settle_time = False, math.nan
     while t0 < stop:
         try:
-            sol = solve_ivp(rhs, (t0, stop), z0, method=method, rtol=rtol, atol=atol,
-                            events=reversal, max_step=period / 40.0)
+            seg_t, seg_z, event = _segment_to_reversal(_ODE_METHODS[method], rhs, reversal, t0, z0, stop,
+                                                       rtol, atol, period / 40.0)
         except ValueError:
             # scipy's event root bracketing can fail on LSODA's interpolant when the
             # velocity grazes zero; Radau's collocation interpolant is exact at the nodes
-            sol = solve_ivp(rhs, (t0, stop), z0, method="Radau", rtol=rtol, atol=atol,
-                            events=reversal, max_step=period / 40.0)
-        if sol.status < 0:
-            raise RuntimeError(f"Proctor ODE solver failed: {sol.message}")
-        ts.append(sol.t)
-        zs.append(sol.y)
-        if sol.status != 1:
+            seg_t, seg_z, event = _segment_to_reversal(Radau, rhs, reversal, t0, z0, stop,
+                                                       rtol, atol, period / 40.0)
+        ts.append(seg_t)
+        zs.append(seg_z)
+        if event is None:
             break
-        t0 = float(sol.t_events[0][0])
-        z0 = np.array(sol.y_events[0][0], dtype=float)
+        t0 = float(event[0])
+        z0 = np.array(event[1], dtype=float)
         z0[1] = 0.0
         n_rev += 1
         if z0[2] == 0.0:
