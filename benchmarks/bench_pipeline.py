@@ -7,7 +7,9 @@ the trees back to back in every round so that both see the same machine load, an
 min and median of each, the ratio baseline/this tree, the CPU time the runs used (user +
 system of snakemake and its jobs: less sensitive than wall time to other load on the
 machine), the job count and, from the last clean run, where the time went (job wall time
-per rule). Asserts nothing.
+per rule); then the same numbers against the reference points below (issue 8's baseline and
+the pre-change measurement of the speed branch) and the floor of a no-op run, the start-up of
+`snakemake --version` alone. Asserts nothing.
 
     python benchmarks/bench_pipeline.py                          # this tree
     python benchmarks/bench_pipeline.py --baseline /work/baseline --repeat 3
@@ -34,6 +36,14 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 
+#: Reference points, measured on this 2-core machine (wall s, with the 1-min load average):
+#: issue 8 (45 jobs, before the physics of the passage, multi-pass and soil-test stages), and
+#: the speed branch before its changes (30 jobs, commit fdb01e0, 2026-12-18).
+REFERENCES = {
+    "issue 8": {"clean": 106.0, "noop": 6.0, "jobs": 45, "load": None},
+    "fdb01e0": {"clean": 446.7, "noop": 2.8, "jobs": 30, "load": "0.7 -> 5.5"},
+}
+
 
 def snakemake_exe():
     """The snakemake next to this Python (no shell shim in between), else the one on PATH."""
@@ -57,6 +67,17 @@ def run(tree, workdir, *extra):
     if proc.returncode:
         raise SystemExit(f"{' '.join(cmd)} failed:\n{proc.stderr[-4000:]}")
     return wall, cpu, proc.stdout + proc.stderr
+
+
+def startup_floor(repeat=3):
+    """Wall time of `snakemake --version` (the interpreter and Snakemake's own imports): the
+    part of a no-op run that no Snakefile can remove."""
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        subprocess.run([snakemake_exe(), "--version"], capture_output=True, check=True)
+        times.append(time.perf_counter() - t0)
+    return min(times)
 
 
 def job_count(tree):
@@ -133,6 +154,14 @@ def main():
             ratio = statistics.median(data["baseline"]) / statistics.median(data["this tree"])
             best = min(data["baseline"]) / min(data["this tree"])
             print(f"  baseline / this tree, {label}: {ratio:.2f}x (medians), {best:.2f}x (minima)")
+    print()
+    here = "this tree"
+    print(f"against the references (this tree: {job_count(ROOT)} jobs; load average now "
+          f"{os.getloadavg()[0]:.1f}; snakemake --version alone {startup_floor():.2f} s):")
+    for ref, r in REFERENCES.items():
+        load = f", load {r['load']}" if r["load"] else ""
+        print(f"  {ref:9}  clean {r['clean']:6.1f} s -> {statistics.median(clean[here]):6.1f} s, "
+              f"no-op {r['noop']:4.1f} s -> {statistics.median(noop[here]):4.2f} s ({r['jobs']} jobs{load})")
     print()
     print("where the time went (last clean run; summed wall time of each rule's jobs):")
     rules = sorted({r for name in trees for r in last[name][0]},
