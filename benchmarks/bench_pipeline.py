@@ -7,8 +7,8 @@ the trees back to back in every round so that both see the same machine load, an
 min and median of each, the ratio baseline/this tree, the CPU time the runs used (user +
 system of snakemake and its jobs: less sensitive than wall time to other load on the
 machine), the job count and, from the last clean run, where the time went (job wall time
-per rule); then the same numbers against the reference points below (issue 8's baseline and
-the pre-change measurement of the speed branch) and the floor of a no-op run, the start-up of
+per rule); then the same numbers against the reference points below (the 45-job workflow's
+measurement and the one before the Proctor driver) and the floor of a no-op run, the start-up of
 `snakemake --version` alone. Asserts nothing.
 
     python benchmarks/bench_pipeline.py                          # this tree
@@ -37,10 +37,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 #: Reference points, measured on this 2-core machine (wall s, with the 1-min load average):
-#: issue 8 (45 jobs, before the physics of the passage, multi-pass and soil-test stages), and
-#: the speed branch before its changes (30 jobs, commit fdb01e0, 2026-12-18).
+#: the 45-job workflow, before the passage, multi-pass and soil-test physics, and the 30-job
+#: one before the Proctor blow's own step loop (commit fdb01e0, 2026-12-18).
 REFERENCES = {
-    "issue 8": {"clean": 106.0, "noop": 6.0, "jobs": 45, "load": None},
+    "45 jobs": {"clean": 106.0, "noop": 6.0, "jobs": 45, "load": None},
     "fdb01e0": {"clean": 446.7, "noop": 2.8, "jobs": 30, "load": "0.7 -> 5.5"},
 }
 
