@@ -21,6 +21,7 @@ rule passage:
 
 
 rule multipass:
+    # the longest job after the passages, and the passage figure waits for it: first when ready
     input:
         rheology=rheology_output,
         code=code("multipass.py"),
@@ -28,6 +29,7 @@ rule multipass:
         f"{RESULTS}/{{case}}/multipass.nc",
     params:
         case=case_json,
+    priority: 8
     log:
         f"logs/{NAME}/{{case}}/multipass.log",
     conda:

@@ -29,6 +29,25 @@ rule figure:
         "../scripts/figure.py"
 
 
+# The passage rows of the claims (the seed spread, the longest part) need only the validated
+# cases: a job of its own that starts early, beside the other stages.
+rule passage_claims:
+    input:
+        code=code("passage_claims.py"),
+    output:
+        f"{RESULTS}/passage_claims.json",
+    params:
+        claims=json.dumps(STUDY.get("claims", {}), sort_keys=True),
+        cases=json.dumps(CASES, sort_keys=True),
+    priority: 5
+    log:
+        f"logs/{NAME}/passage_claims.log",
+    conda:
+        "../envs/vsoil.yaml"
+    script:
+        "../scripts/passage_claims.py"
+
+
 rule claims:
     input:
         data=expand(f"{RESULTS}/{{case}}/linear.nc", case=sorted(set(STUDY.get("claims", {}).values()))),
@@ -36,6 +55,7 @@ rule claims:
         nonlinear=claims_nonlinear_input,
         wayside=claims_wayside_input,
         figures=claims_figure_inputs,
+        passage=f"{RESULTS}/passage_claims.json",
         code=code("claims.py"),
     output:
         md=f"{REPORTS}/claims.md",

@@ -2,6 +2,7 @@
 
 
 rule rheology:
+    # the Proctor fit is one of the longest jobs and the multi-pass curve waits for it: start it early
     input:
         soil=f"{RESULTS}/{{case}}/soil.nc",
         tests=rheology_test_files,
@@ -11,6 +12,7 @@ rule rheology:
     params:
         case=case_json,
         base=CONFIG_DIR,
+    priority: 5
     log:
         f"logs/{NAME}/{{case}}/rheology.log",
     conda:

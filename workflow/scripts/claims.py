@@ -8,7 +8,6 @@ from pathlib import Path
 
 from vsoil.io.datasets import read_netcdf
 from vsoil.paper.claims import build_claims, check_rows, status_counts, write_claims
-from vsoil.paper.passage_claims import passage_claims
 from vsoil.plots.linear import FREQ_LIM
 from vsoil.plots.nonlinear import FIG12_YLIM
 from vsoil.plots.rheology import fig_a3
@@ -44,7 +43,8 @@ for path in map(Path, snakemake.input.figures):
 
 rows = build_claims(datasets, role_cases, rheo=rheo, nl=nl, bin_rows=grid, way=way, figures=figures)
 check_rows(rows, complete=True)
-# beyond targets.md: the time-domain passage over several seeds and its lift-off
-rows = check_rows(rows + passage_claims(role_cases))
+# beyond targets.md: the time-domain passage over several seeds and its lift-off (rule passage_claims)
+with open(snakemake.input.passage) as fh:
+    rows = check_rows(rows + json.load(fh))
 write_claims(rows, md=snakemake.output.md, csv=snakemake.output.csv)
 logging.info("%d claims written: %s", len(rows), status_counts(rows))
