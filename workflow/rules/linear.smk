@@ -2,12 +2,14 @@
 
 
 rule characterize:
+    # a few seconds, and the rheology -> multi-pass chain (the longest) starts from it
     input:
         code=code("characterize.py"),
     output:
         f"{RESULTS}/{{case}}/soil.nc",
     params:
         case=case_json,
+    priority: 6
     log:
         f"logs/{NAME}/{{case}}/characterize.log",
     conda:
