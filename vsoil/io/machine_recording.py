@@ -185,9 +185,7 @@ def write_machine_recording(machine_ds, path, *, application_id="vsoil", recordi
     import rerun.blueprint as rrb
 
     _check(machine_ds)
-    ds = machine_ds
-    path = Path(path)
-    ex = checked_exaggeration(exaggeration)
+    ds, path, ex = machine_ds, Path(path), checked_exaggeration(exaggeration)
     case, seed = ds.attrs.get("case", "{}"), ds.attrs.get("seed", "")
     recording_id = default_recording_id(case, f"machine|{seed}") if recording_id is None else recording_id
     names = [str(n) for n in ds["wheel"].values]
