@@ -24,7 +24,6 @@ the conventions of :mod:`vsoil.io.recording` (headless, deterministic ids, the
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
@@ -47,6 +46,7 @@ from .recording import (
     field_reference,
     frame_indices,
     log_field_frames,
+    recording_file,
 )
 
 MACHINE = "/world/machine"
@@ -212,11 +212,6 @@ def write_machine_recording(machine_ds, path, *, application_id="vsoil", recordi
     if has_field:
         field_scale = default_field_scale(ds) if field_scale is None else float(field_scale)
 
-    rec = rr.RecordingStream(application_id, recording_id=recording_id, send_properties=False)
-    rec.set_log_time_enabled(False)
-    rec.set_log_tick_enabled(False)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".part")
     eye = rrb.EyeControls3D(kind=rrb.Eye3DKind.Orbital, look_target=[float(x_cg[0]), 0.0, rest],
                             position=[float(x_cg[0]) - 4.0, -12.0, rest + 3.0], eye_up=[0.0, 0.0, 1.0],
                             tracking_entity=MACHINE_BODY)
@@ -238,15 +233,8 @@ def write_machine_recording(machine_ds, path, *, application_id="vsoil", recordi
             column_shares=[3, 2]),
         rrb.BlueprintPanel(state="collapsed"), rrb.SelectionPanel(state="collapsed"),
         rrb.TimePanel(timeline=TIMELINE, state="collapsed", play_state="paused"))
-    rec.save(tmp, default_blueprint=blueprint)
-    try:
-        rec.send_recording_name(recording_name or f"vsoil machine passage (seed {seed})")
-        rec.flush()
-
-        def log_static(entity, archetype):
-            rec.log(entity, archetype, static=True)
-            rec.flush()  # chunk order stable between runs (see vsoil.io.recording)
-
+    with recording_file(path, application_id, recording_id, blueprint,
+                        recording_name or f"vsoil machine passage (seed {seed})") as (rec, log_static):
         log_static(WORLD, rr.ViewCoordinates.RIGHT_HAND_Z_UP)
         log_static(DESCRIPTION, rr.TextDocument(
             _description(ds, names, exaggeration=ex, field_scale=field_scale, field_ref=field_ref,
@@ -304,13 +292,6 @@ def write_machine_recording(machine_ds, path, *, application_id="vsoil", recordi
         if has_field:
             log_field_frames(rec, FIELD, ds, idx, field_scale=field_scale, field_offset=float(field_offset),
                              field_ref=field_ref, log_static=log_static)
-        rec.flush()
-    except BaseException:
-        rec.disconnect()
-        tmp.unlink(missing_ok=True)
-        raise
-    rec.disconnect()
-    os.replace(tmp, path)
     return path
 
 

@@ -34,6 +34,7 @@ import json
 import math
 import os
 import uuid
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -557,6 +558,61 @@ def _description(ds, *, exaggeration, field_scale, field_offset, frame_stride, n
     return "\n".join(lines) + "\n"
 
 
+@contextmanager
+def recording_file(path, application_id, recording_id, blueprint, name):
+    """Open a headless, deterministic recording written to ``path`` (``.rrd``) through a temporary file.
+
+    The stream has fixed ids, no wall-clock ``log_time`` or ``log_tick`` timelines and no
+    automatic recording properties; it is saved to ``<path>.part`` and renamed into place
+    when the block ends without error (on an error the partial file is removed).
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        Output file.
+    application_id : str
+        Rerun application id.
+    recording_id : str
+        Rerun recording id.
+    blueprint : rerun.blueprint.Blueprint
+        Default viewer layout stored with the recording.
+    name : str
+        Recording name shown in the viewer.
+
+    Yields
+    ------
+    tuple
+        ``(rec, log_static)``: the ``rerun.RecordingStream`` and ``log_static(entity,
+        archetype)``, which logs a static archetype and flushes (one by one: the batcher
+        runs on its own thread, and flushing keeps the chunk order in the file, and so
+        ``rerun rrd compare``, the same every run).
+    """
+    import rerun as rr
+
+    rec = rr.RecordingStream(application_id, recording_id=recording_id, send_properties=False)
+    rec.set_log_time_enabled(False)
+    rec.set_log_tick_enabled(False)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".part")
+    rec.save(tmp, default_blueprint=blueprint)
+
+    def log_static(entity, archetype):
+        rec.log(entity, archetype, static=True)
+        rec.flush()
+
+    try:
+        rec.send_recording_name(name)
+        rec.flush()
+        yield rec, log_static
+        rec.flush()
+    except BaseException:
+        rec.disconnect()
+        tmp.unlink(missing_ok=True)
+        raise
+    rec.disconnect()
+    os.replace(tmp, path)
+
+
 def write_recording(
     passage_ds,
     path,
@@ -646,21 +702,8 @@ def write_recording(
     else:
         field_scale = field_offset = None
 
-    rec = rr.RecordingStream(application_id, recording_id=recording_id, send_properties=False)
-    rec.set_log_time_enabled(False)
-    rec.set_log_tick_enabled(False)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".part")
-    rec.save(tmp, default_blueprint=make_blueprint((x[0], wheel_z[0])))
-    try:
-        rec.send_recording_name(recording_name or f"vsoil passage (seed {seed})")
-        rec.flush()
-
-        def log_static(entity, archetype):
-            # flushed one by one: the batcher runs on its own thread, and flushing keeps
-            # the chunk order in the file (and so `rerun rrd compare`) the same every run
-            rec.log(entity, archetype, static=True)
-            rec.flush()
+    with recording_file(path, application_id, recording_id, make_blueprint((x[0], wheel_z[0])),
+                        recording_name or f"vsoil passage (seed {seed})") as (rec, log_static):
 
         # ---- static scene setup ----
         log_static(WORLD, rr.ViewCoordinates.RIGHT_HAND_Z_UP)
@@ -744,13 +787,6 @@ def write_recording(
         if has_field:
             log_field_frames(rec, FIELD, ds, idx, field_scale=field_scale, field_offset=field_offset,
                              field_ref=field_ref, log_static=log_static)
-        rec.flush()
-    except BaseException:
-        rec.disconnect()
-        tmp.unlink(missing_ok=True)
-        raise
-    rec.disconnect()
-    os.replace(tmp, path)
     return path
 
 
