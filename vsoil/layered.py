@@ -905,7 +905,7 @@ def _elastic(profile):
                             rho=profile.rho)
 
 
-def rayleigh_wavenumbers(frequency, profile, *, n_grid=4000):
+def rayleigh_wavenumbers(frequency, profile, *, n_grid=4000, fundamental_only=False):
     """Compute the Rayleigh-mode wavenumbers of the elastic profile at one frequency.
 
     The modes are the real poles of the surface flexibility F(k) (zeros of the
@@ -918,6 +918,9 @@ def rayleigh_wavenumbers(frequency, profile, *, n_grid=4000):
     {params_modes}
     n_grid : int, optional
         Points of the bracketing grid [-].
+    fundamental_only : bool, optional
+        Refine the brackets from the largest k down and stop at the first mode (the
+        fundamental): at most one entry [-].
 
     Returns
     -------
@@ -937,11 +940,14 @@ def rayleigh_wavenumbers(frequency, profile, *, n_grid=4000):
     kk = np.linspace(k_lo, k_hi, int(n_grid))[1:]
     gv = g(kk)
     roots = []
-    for j in np.nonzero(np.sign(gv[:-1]) * np.sign(gv[1:]) < 0)[0]:
+    brackets = np.nonzero(np.sign(gv[:-1]) * np.sign(gv[1:]) < 0)[0]
+    for j in (brackets[::-1] if fundamental_only else brackets):
         a, b = kk[j], kk[j + 1]
         root = optimize.brentq(lambda k: g(k)[0], a, b, xtol=1e-14 * b, rtol=1e-15, maxiter=200)
         if abs(g(root)[0]) <= min(abs(gv[j]), abs(gv[j + 1])):
             roots.append(root)
+            if fundamental_only:
+                break
     return np.array(sorted(roots, reverse=True))
 
 

@@ -72,7 +72,7 @@ from functools import lru_cache
 import numpy as np
 from scipy import integrate, linalg, special
 
-from . import assessment, farfield, halfspace, linear
+from . import assessment, farfield, halfspace, layered, linear
 from ._docstrings import expand_module, library
 from .checks import finite, nonnegative, positive, positive_scalar
 from .soil import poisson_ratio, rayleigh_speed, rayleigh_speed_ratio
@@ -91,6 +91,9 @@ __all__ = [
     "lamb_point_load",
     "disk_average_factor",
     "ground_coupling",
+    "LAYERED_MODE_FREQUENCIES",
+    "layered_rayleigh_wavenumber",
+    "layered_ground_coupling",
     "patch_averaged_cross_receptance",
     "isotropic_coherence",
     "isotropic_coherence_quadrature",
@@ -857,16 +860,24 @@ def ground_coupling(frequency, *, soil, positions, radii, receptance_method="fas
         Point-load Green's function: :func:`lamb_point_load` or
         :func:`vsoil.farfield.point_load_displacement`.
 
-    Returns
-    -------
-    GroundCoupling
-        The compliance matrix and its parts.
-
-    Raises
-    ------
-    ValueError
+    {returns_coupling}
         Bad grid, positions or radii, overlapping patches, unknown ``cross``.
     """
+    f, pos, r = _check_contacts(frequency, positions, radii, cross)
+    if green not in ("fast", "exact"):
+        raise ValueError(f"green must be 'fast' or 'exact', got {green!r}")
+    point_load = lamb_point_load if green == "fast" else farfield.point_load_displacement
+    c_p, c_s, rho = _soil_speeds(soil)
+    k_r = 2.0 * np.pi * f / float(rayleigh_speed(c_p, c_s))
+    return _assemble(
+        f, pos, r, cross, lambda radius: halfspace.receptance(f, c_p=c_p, c_s=c_s, rho=rho, radius=radius,
+                                                              method=receptance_method),
+        lambda distances: [point_load(d, f, c_p=c_p, c_s=c_s, rho=rho) for d in distances],
+        k_r, float(soil.eta), loss_factor_form, attenuation_loss_factor)
+
+
+def _check_contacts(frequency, positions, radii, cross):
+    """Checked grid, contact centres (N, 2) and radii (N,) of a ground coupling."""
     f = np.asarray(frequency, float)
     if f.ndim != 1 or f.size < 1 or not np.all(np.isfinite(f)) or np.any(f <= 0) or np.any(np.diff(f) <= 0):
         raise ValueError("frequency must be a strictly increasing 1-D array of positive values")
@@ -879,18 +890,20 @@ def ground_coupling(frequency, *, soil, positions, radii, receptance_method="fas
         raise ValueError(f"radii must have shape ({n},), got {r.shape}")
     if cross not in ("rayleigh_disk", "centre", "none"):
         raise ValueError(f"cross must be 'rayleigh_disk', 'centre' or 'none', got {cross!r}")
-    if green not in ("fast", "exact"):
-        raise ValueError(f"green must be 'fast' or 'exact', got {green!r}")
-    point_load = lamb_point_load if green == "fast" else farfield.point_load_displacement
-    c_p, c_s, rho = _soil_speeds(soil)
-    eta = float(soil.eta)
+    return f, pos, r
+
+
+def _assemble(f, pos, r, cross, disk_receptance, point_loads, k_r, eta, loss_factor_form,
+              attenuation_loss_factor):
+    """H from the disk receptance(radius), the point loads at a list of distances and k_R(f)."""
+    n = pos.shape[0]
     alpha = np.empty((n, f.size), complex)
     K_soil = np.empty((n, f.size), complex)
     done = {}
     for i in range(n):
         key = float(r[i])
         if key not in done:
-            a = halfspace.receptance(f, c_p=c_p, c_s=c_s, rho=rho, radius=key, method=receptance_method)
+            a = disk_receptance(key)
             done[key] = (a, halfspace.soil_stiffness(a, eta, form=loss_factor_form))
         alpha[i], K_soil[i] = done[key]
     H = np.zeros((f.size, n, n), complex)
@@ -902,12 +915,10 @@ def ground_coupling(frequency, *, soil, positions, radii, receptance_method="fas
         if np.any(d[iu, ju] <= r[iu] + r[ju]):
             raise ValueError("contact patches overlap (centre distance <= sum of radii)")
         c = alpha * K_soil  # loss-factor term of eq (14) per patch
-        k_r = 2.0 * np.pi * f / float(rayleigh_speed(c_p, c_s))
-        greens = {}
+        keys = sorted({round(float(d[i, j]), 12) for i, j in zip(iu, ju)})
+        greens = dict(zip(keys, point_loads(keys)))
         for i, j in zip(iu, ju):
             key = round(float(d[i, j]), 12)
-            if key not in greens:
-                greens[key] = point_load(key, f, c_p=c_p, c_s=c_s, rho=rho)
             h = greens[key] / np.sqrt(c[i] * c[j])
             if cross == "rayleigh_disk":
                 h = h * disk_average_factor(k_r, r[i]) * disk_average_factor(k_r, r[j])
@@ -918,6 +929,139 @@ def ground_coupling(frequency, *, soil, positions, radii, receptance_method="fas
             H[:, j, i] = h
     return GroundCoupling(frequency=f, positions=pos, radii=r, alpha=alpha, K_soil=K_soil,
                           compliance=H, cross=cross)
+
+
+#: Frequencies (log-spaced) at which the fundamental Rayleigh mode of a layered profile is found
+#: for the disk-averaging factors of :func:`layered_ground_coupling` [-].
+LAYERED_MODE_FREQUENCIES = 48
+
+
+def layered_rayleigh_wavenumber(frequency, profile, n_modes=LAYERED_MODE_FREQUENCIES):
+    """Compute the fundamental Rayleigh-mode wavenumber of a layered profile on a frequency grid.
+
+    The fundamental mode (:func:`vsoil.layered.rayleigh_wavenumbers`, the largest real
+    pole of the elastic profile's surface flexibility) at ``n_modes`` log-spaced
+    frequencies up to f_hi = 10 c_S,1/h_1 (at most the grid's highest), its phase
+    velocity interpolated linearly in log f (a node where the root bracketing fails is
+    left out of the interpolation); above f_hi, where the S wavelength of the top layer
+    is below h_1/10, the top layer's Rayleigh speed (the mode's high-frequency limit,
+    within 0.5 % of it there for the soft clay over c_S 150 m/s). Where
+    the profile has no trapped mode (a stiff layer over softer ground at low frequency:
+    the mode leaks), the Rayleigh speed of the half-space below stands in (the
+    long-wavelength limit). A profile of one medium gives omega/c_R exactly.
+
+    Parameters
+    ----------
+    frequency : numpy.ndarray
+        Strictly increasing positive grid f [Hz].
+    profile : vsoil.layered.LayeredHalfSpace
+        The ground.
+    n_modes : int, optional
+        Frequencies at which the mode is found [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        The wavenumber k_R(f) [rad/m].
+
+    Raises
+    ------
+    ValueError
+        If the mode is found at no frequency.
+    """
+    f = np.asarray(frequency, float)
+    c_hs = float(rayleigh_speed(profile.c_p[-1], profile.c_s[-1]))
+    if len({(a, b, c) for a, b, c in zip(profile.c_p, profile.c_s, profile.rho)}) == 1:
+        return 2.0 * np.pi * f / c_hs  # one medium: no dispersion
+    # beyond f_hi (S wavelength of the top layer below h_1/10) the mode is the top layer's Rayleigh wave
+    c_top = float(rayleigh_speed(profile.c_p[0], profile.c_s[0]))
+    f_hi = 10.0 * profile.c_s[0] / profile.thickness[0]
+    top = f[f <= f_hi]
+    if top.size == 0:
+        return 2.0 * np.pi * f / c_top
+    nodes = np.unique(np.geomspace(top[0], top[-1], max(int(n_modes), 2))) if top.size > 1 else top
+    c = np.full(nodes.size, np.nan)
+    for m, fm in enumerate(nodes):
+        try:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                k = layered.rayleigh_wavenumbers(float(fm), profile, fundamental_only=True)
+        except ValueError:  # the bracketing met a singular point of 1/F: this node is left out
+            continue
+        c[m] = 2.0 * np.pi * fm / k[0] if k.size else c_hs
+    ok = np.isfinite(c)
+    if not np.any(ok):
+        raise ValueError("no fundamental Rayleigh mode found for the profile at any frequency")
+    speed = np.interp(np.log(f), np.log(nodes[ok]), c[ok])
+    return 2.0 * np.pi * f / np.where(f <= f_hi, speed, c_top)
+
+
+@lru_cache(maxsize=8)
+def _layered_point_loads(profile, distances, frequency):
+    """Layered point loads (tuple of distances [m], tuple of frequencies [Hz]) per octave of frequency."""
+    f = np.asarray(frequency)
+    out = np.empty((len(distances), f.size), complex)
+    start = 0
+    while start < f.size:  # one wavenumber path per octave: its length follows the octave's highest f
+        stop = start + int(np.searchsorted(f[start:], 2.0 * f[start], side="right"))
+        out[:, start:stop] = layered.point_load_table(np.asarray(distances), f[start:stop], profile)
+        start = stop
+    return out
+
+
+def layered_ground_coupling(frequency, *, profile, eta, positions, radii, loss_factor_form="paper",
+                            cross="rayleigh_disk"):
+    r"""Compute the ground compliance matrix H between contact patches on layered ground.
+
+    The layered counterpart of :func:`ground_coupling`, the same assembly: H_ii =
+    1/K_soil,i with K_soil,i = :func:`vsoil.halfspace.soil_stiffness` (eq 14, loss
+    factor ``eta``) of the layered disk receptance alpha_i =
+    :func:`vsoil.layered.receptance` (radius r_i; the quarter car's K_soil on layered
+    ground, :mod:`vsoil.study.layered`); off-diagonal
+
+    .. math:: H_{ij} = rac{G_L(d, f)\, D_i D_j}{\sqrt{c_i c_j}},
+
+    G_L = :func:`vsoil.layered.point_load_table` at the centre distance d (the
+    layered surface Green's function of a vertical point load; one wavenumber path per
+    octave of the grid, kept for the next call with the same profile, distances and
+    grid, e.g. an inflation sweep), c_i = alpha_i K_soil,i
+    and, for ``cross="rayleigh_disk"``, D_i = :func:`disk_average_factor` (k_R, r_i)
+    with k_R the fundamental Rayleigh mode of the profile
+    (:func:`layered_rayleigh_wavenumber`): the exact patch average of that mode, an
+    approximation for the higher modes and the near field, which need d >> r as
+    ``cross="centre"`` (D = 1) does. The profile is elastic (its loss factors are
+    not used); eq (14) brings the soil's damping as for the diagonal. A one-layer
+    profile reproduces :func:`ground_coupling` up to the accuracy of the layered
+    quadratures (tests/test_machine_layered.py).
+
+    Parameters
+    ----------
+    frequency : array_like
+        Strictly increasing positive 1-D grid f [Hz].
+    profile : vsoil.layered.LayeredHalfSpace
+        The ground (elastic: loss factors are ignored).
+    eta : float
+        Loss factor of the soil of eq (14) :term:`eta`, >= 0 [-].
+    positions : array_like
+        Contact centres (x, y), shape (N, 2) [m].
+    radii : array_like
+        Contact radii, shape (N,) [m].
+    loss_factor_form : {"paper", "passive"}
+        Form of eq (14), passed to :func:`vsoil.halfspace.soil_stiffness`.
+    cross : {"rayleigh_disk", "centre", "none"}, optional
+        Off-diagonal terms, as in :func:`ground_coupling`.
+
+    {returns_coupling}
+        Bad grid, positions or radii, overlapping patches, unknown ``cross``, not a profile.
+    """
+    f, pos, r = _check_contacts(frequency, positions, radii, cross)
+    if not isinstance(profile, layered.LayeredHalfSpace):
+        raise ValueError(f"profile must be a vsoil.layered.LayeredHalfSpace, got {type(profile).__name__}")
+    elastic = layered.LayeredHalfSpace(thickness=profile.thickness, c_p=profile.c_p, c_s=profile.c_s,
+                                       rho=profile.rho)
+    k_r = layered_rayleigh_wavenumber(f, elastic) if cross == "rayleigh_disk" and pos.shape[0] > 1 else None
+    return _assemble(f, pos, r, cross, lambda radius: layered.receptance(f, elastic, radius=radius),
+                     lambda distances: list(_layered_point_loads(elastic, tuple(distances), tuple(f))),
+                     k_r, float(nonnegative("eta", eta)), loss_factor_form, None)
 
 
 def _disk_nodes(radius, n_r, n_t):
@@ -1352,6 +1496,15 @@ def solve(frequency, *, machine, soil, speed, roughness_params, sinkage_band, gr
 
 
 _DOCS = library(r"""
+.. returns_coupling
+Returns
+-------
+GroundCoupling
+    The compliance matrix and its parts.
+
+Raises
+------
+ValueError
 .. omega_in
 Parameters
 ----------

@@ -491,9 +491,14 @@ def _physics_checks(case, where, prefix):
         from .machine import check_machine_case
 
         check_machine_case(case, fail)
-        if soil.get("layers") or case.get("derived", {}).get("soil", {}).get("survey"):
-            fail("machine", "the layered ground (soil.layers, or a survey inverted to profiles) is solved "
-                 "for a quarter car only; give the machine case a homogeneous soil")
+        if case.get("derived", {}).get("soil", {}).get("survey"):
+            fail("machine", "a survey inverted to a profile ensemble is solved for a quarter car only; give "
+                 "the machine case its profile as soil.layers (or a homogeneous soil)")
+        if soil.get("layers"):  # the blocks that are not layered-aware (the wayside: as written, below)
+            for key in ("passage", "machine.sweep"):
+                block, _, sub = key.partition(".")
+                if (sub in case[block]) if sub else (block in case):
+                    fail(key, _layered_refusal(key))
     veh = case.get("vehicle", {"model": "machine"})
     unused = sorted(set(veh) - {"model"} - VEHICLE_KEYS.get(veh["model"], frozenset()))
     if unused:
@@ -571,6 +576,32 @@ def _settings_without_effect(study, prefix):
             if isinstance(proctor, dict) and key in proctor:
                 raise ConfigError(f"{prefix}cases.{name}.rheology_tests.proctor.{key}: has no effect: the Fig. A2 "
                                   "convergence study simulates the case's rheology, and the case has none")
+
+
+#: Blocks of a machine case that are not layered-aware: refused, as written, on a case with
+#: ``soil.layers`` (the frequency-domain machine solve is; these would use the half-space).
+LAYERED_MACHINE_REFUSED = {
+    "wayside": "the machine's wayside field is Lamb's half-space point load (vsoil.machine_field); "
+               "on layered ground the machine stage skips it",
+    "passage": "the time-domain machine passage fits its contact model to the half-space",
+    "machine.sweep": "the operator's sweep's PPV is the half-space wayside field (machine.inflation_sweep "
+                     "is layered-aware)",
+}
+
+
+def _layered_refusal(key):
+    return (f"not available on layered ground (soil.layers): {LAYERED_MACHINE_REFUSED[key]}; remove it or give "
+            "the machine case a homogeneous soil")
+
+
+def _layered_machine_refusals(study, prefix):
+    """Refuse, on the cases as written, a ``wayside`` block of a machine case on a layered site (the
+    defaults fill one in every case; ``passage`` and ``machine.sweep`` are refused by the physics checks)."""
+    cases = study.get("cases")
+    for name, case in (cases.items() if isinstance(cases, dict) else ()):
+        if (isinstance(case, dict) and isinstance(case.get("machine"), dict) and isinstance(case.get("soil"), dict)
+                and case["soil"].get("layers") and "wayside" in case):
+            raise ConfigError(f"{prefix}cases.{name}.wayside: {_layered_refusal('wayside')}")
 
 
 #: Largest m with which the Proctor blow is simulated (rheology_tests.proctor): above it the
@@ -742,6 +773,7 @@ def validate_study(study, *, source=None, base=None, check_sweep=True):
     if base is not None:
         study = _resolve_raw_inputs(study, prefix, Path(base))
     _settings_without_effect(study, prefix)
+    _layered_machine_refusals(study, prefix)
     study = _validated(study, load_schema(), prefix, [])
     _check_names(study, prefix)
     _check_outputs(study, prefix)

@@ -344,6 +344,10 @@ def _grid_point(case, machine, pressure, payload, speed):
 def machine_solution(case, soil=None, receptance_method="fast", ground=None):
     """Run :func:`vsoil.machine.solve` for a validated machine case.
 
+    On a layered site (``soil.layers``) the ground compliance is that of the layered
+    profile (:func:`vsoil.machine.layered_ground_coupling`, the soil's eq (14) loss factor);
+    otherwise the half-space's of the case's c_p, c_s (:func:`vsoil.machine.ground_coupling`).
+
     Parameters
     ----------
     case : mapping
@@ -370,7 +374,16 @@ def machine_solution(case, soil=None, receptance_method="fast", ground=None):
     if machine.has_roll and spec["track_coherence"] == "isotropic":
         width, n = float(spec["track_width"]), float(case["roughness"]["n"])
         coherence = lambda f: mc.isotropic_coherence(np.asarray(f) / speed, width, n)  # noqa: E731
-    solution = mc.solve(case_frequencies(case), machine=machine, soil=soil, speed=speed,
+    f = case_frequencies(case)
+    layers = case["soil"].get("layers")
+    if ground is None and layers:  # the layered ground (soil.layers): its disk receptances and Green's function
+        from .layered import profile_from_layers
+
+        ground = mc.layered_ground_coupling(f, profile=profile_from_layers(layers, rho=float(soil.rho)),
+                                            eta=float(soil.eta), positions=machine.positions(),
+                                            radii=machine.radii(), loss_factor_form=case["soil"]["loss_factor_form"],
+                                            cross=spec["ground_cross"])
+    solution = mc.solve(f, machine=machine, soil=soil, speed=speed,
                         roughness_params=case["roughness"], sinkage_band=case["sinkage_band"],
                         coherence=coherence, receptance_method=receptance_method,
                         loss_factor_form=case["soil"]["loss_factor_form"], cross=spec["ground_cross"],
@@ -676,6 +689,9 @@ def machine_grid_sweep(case, soil=None, receptance_method="fast", rut=None):
 def machine_stage(case, *, soil=None, receptance_method="fast"):
     """Validate a machine case, solve it, compute its wayside field and sweeps; return its ``xarray.Dataset``.
 
+    On a layered site (``soil.layers``) the wayside field is not computed (it is the
+    half-space's; the config refuses a ``wayside`` block there).
+
     Parameters
     ----------
     case : mapping
@@ -696,8 +712,9 @@ def machine_stage(case, *, soil=None, receptance_method="fast"):
              if "inflation_sweep" in case["machine"] else None)
     grid = (machine_grid_sweep(case, soil=soil, receptance_method=receptance_method, rut=sweep_rut(case))
             if "sweep" in case["machine"] else None)
+    wayside = None if case["soil"].get("layers") else machine_wayside(case, solution, machine, soil)
     return machine_dataset(solution, machine, case, soil, wheel_names=wheel_names(case), loads=loads,
-                           sweep=sweep, wayside=machine_wayside(case, solution, machine, soil), grid=grid)
+                           sweep=sweep, wayside=wayside, grid=grid)
 
 
 # The docstrings' {key} lines are shared entries (vsoil._docstrings), filled in here.

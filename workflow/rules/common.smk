@@ -306,7 +306,10 @@ NONLINEAR_CASES = [c for c in CASES if "rheology" in CASES[c] and c not in MACHI
 # cases with a layered profile ensemble from their survey (soil.seismic_survey.inversion)
 SURVEY_CASES = [c for c in CASES if CASES[c].get("derived", {}).get("soil", {}).get("survey")]
 # cases on layered ground: a survey ensemble or soil.layers
-LAYERED_CASES = [c for c in CASES if c in SURVEY_CASES or CASES[c]["soil"].get("layers")]
+# (a machine case on soil.layers solves the machine on its profile in the machine stage instead)
+LAYERED_CASES = [c for c in CASES if (c in SURVEY_CASES or CASES[c]["soil"].get("layers")) and c not in MACHINE_CASES]
+# machine cases on soil.layers: the machine stage without its wayside field (rule machine_layered)
+LAYERED_MACHINE_CASES = [c for c in MACHINE_CASES if CASES[c]["soil"].get("layers")]
 
 
 def survey_records(wildcards):
@@ -350,8 +353,9 @@ def all_outputs():
         out += [f"{RESULTS}/{case}/wayside.nc", f"{REPORTS}/{case}/wayside_map.png",
                 f"{REPORTS}/{case}/wayside_attenuation.png"]
     for case in MACHINE_CASES:
-        out += [f"{RESULTS}/{case}/machine.nc", f"{REPORTS}/{case}/machine.png",
-                f"{REPORTS}/{case}/machine_wayside.png"]
+        out += [f"{RESULTS}/{case}/machine.nc", f"{REPORTS}/{case}/machine.png"]
+        if case not in LAYERED_MACHINE_CASES:
+            out.append(f"{REPORTS}/{case}/machine_wayside.png")
         if "inflation_sweep" in CASES[case]["machine"] or "sweep" in CASES[case]["machine"]:
             out.append(f"{REPORTS}/{case}/machine_pressure.png")
         if case in MACHINE_PASSAGE_CASES:

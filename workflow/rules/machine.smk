@@ -34,6 +34,20 @@ rule machine:
         "../scripts/machine.py"
 
 
+# machine cases on layered ground (soil.layers): the same solve on the profile's ground coupling, without the
+# wayside field (the half-space's; the config refuses a wayside, passage or machine.sweep block there)
+ruleorder: machine_layered > machine
+
+
+use rule machine as machine_layered with:
+    output:
+        data=f"{RESULTS}/{{case}}/machine.nc",
+        figure=report(f"{REPORTS}/{{case}}/machine.png", caption="../report/machine.rst",
+                      category="Whole machine", subcategory="{case}"),
+    wildcard_constraints:
+        case="|".join(LAYERED_MACHINE_CASES) or "(?!)",
+
+
 # cases with machine.sweep (rut or z_rms, a_w, PPV at ppv_distance against the tyre pressure, a line per payload
 # and speed) or machine.inflation_sweep (z_rms per wheel and a_w against the tyre pressure)
 rule machine_pressure:

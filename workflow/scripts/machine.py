@@ -26,13 +26,15 @@ if "inflation_sweep" in case["machine"]:
     sweep = inflation_sweep(case, soil=soil)
     logging.info("inflation sweep of %d pressures in %.3f s; a_w = %s m/s^2", sweep[0].size,
                  time.perf_counter() - t0, ", ".join(f"{a:.4g}" for a in sweep[2]))
-t0 = time.perf_counter()
-wayside = machine_wayside(case, solution, machine, soil)
-logging.info("wayside field of %d contacts on %d x %d receivers in %.3f s: max PPV %.4g mm/s, worst DIN 4150-3 "
-             "ratio %.3g, interpolation error %.2g; receivers %s", machine.n_wheels, wayside.map.x.size,
-             wayside.map.y.size, time.perf_counter() - t0, 1e3 * wayside.map.ppv.max(), wayside.din_ratio.max(),
-             wayside.map.interpolation_error,
-             ", ".join(f"{n} {1e3 * v:.4g} mm/s" for n, v in zip(wayside.receivers, wayside.receiver_ppv)))
+wayside = None
+if hasattr(snakemake.output, "wayside"):  # not on layered ground (rule machine_layered)
+    t0 = time.perf_counter()
+    wayside = machine_wayside(case, solution, machine, soil)
+    logging.info("wayside field of %d contacts on %d x %d receivers in %.3f s: max PPV %.4g mm/s, worst DIN 4150-3 "
+                 "ratio %.3g, interpolation error %.2g; receivers %s", machine.n_wheels, wayside.map.x.size,
+                 wayside.map.y.size, time.perf_counter() - t0, 1e3 * wayside.map.ppv.max(), wayside.din_ratio.max(),
+                 wayside.map.interpolation_error,
+                 ", ".join(f"{n} {1e3 * v:.4g} mm/s" for n, v in zip(wayside.receivers, wayside.receiver_ppv)))
 grid = None
 if "sweep" in case["machine"]:
     t0 = time.perf_counter()
@@ -44,4 +46,6 @@ ds = machine_dataset(solution, machine, case, soil, wheel_names=wheel_names(case
                      wayside=wayside, grid=grid)
 write_netcdf(ds, snakemake.output.data)
 save(machine_overview(ds, title=snakemake.wildcards.case), snakemake.output.figure)
-save(machine_wayside_map(ds, title=f"{snakemake.wildcards.case}: PPV of the whole machine"), snakemake.output.wayside)
+if wayside is not None:
+    save(machine_wayside_map(ds, title=f"{snakemake.wildcards.case}: PPV of the whole machine"),
+         snakemake.output.wayside)

@@ -1,0 +1,225 @@
+"""The whole machine on layered ground: vsoil.machine.layered_ground_coupling and the machine stage on soil.layers."""
+
+import copy
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from vsoil import layered
+from vsoil import machine as mc
+from vsoil.soil import rayleigh_speed
+from vsoil.study.config import ConfigError, load_study, load_yaml, validate_case, validate_study
+from vsoil.study.machine import inflation_sweep, machine_from_case, machine_solution
+from vsoil.study.stages import characterize_case
+
+ROOT = Path(__file__).resolve().parents[1]
+RHO = 1560.0  # kg/m^3
+ETA = 2.25  # eq (9) loss factor of the soft clay [-]
+C_P, C_S = 300.0, 60.0
+#: one medium written as two layers: exercises the layered quadratures, not their homogeneous shortcut
+SAME = layered.LayeredHalfSpace(thickness=(1.5,), c_p=(C_P, C_P), c_s=(C_S, C_S), rho=(RHO, RHO))
+#: 1.5 m of the soft clay over c_S 150 m/s (the example site config/sites/two_axle_layered.yaml)
+SOFT_OVER_STIFF = layered.LayeredHalfSpace(thickness=(1.5,), c_p=(C_P, 750.0), c_s=(C_S, 150.0), rho=(RHO, RHO))
+F = np.geomspace(0.1, 300.0, 80)
+POS = np.array([[1.5, 0.9], [1.5, -0.9], [-1.1, 0.9], [-1.1, -0.9]])
+RADII = np.array([0.18, 0.18, 0.24, 0.24])
+
+
+class _Soil:
+    c_p, c_s, rho, eta = C_P, C_S, RHO, ETA
+
+
+def _rel(a, b):
+    return np.max(np.abs(a - b) / np.abs(b))
+
+
+@pytest.fixture(scope="module")
+def couplings():
+    hs = mc.ground_coupling(F, soil=_Soil, positions=POS, radii=RADII)
+    same = mc.layered_ground_coupling(F, profile=SAME, eta=ETA, positions=POS, radii=RADII)
+    return hs, same
+
+
+def test_one_medium_profile_reproduces_the_half_space_coupling(couplings):
+    hs, same = couplings
+    idx = np.arange(4)
+    diag = _rel(same.compliance[:, idx, idx], hs.compliance[:, idx, idx])
+    iu, ju = np.triu_indices(4, 1)
+    cross = _rel(same.compliance[:, iu, ju], hs.compliance[:, iu, ju])
+    # measured 8e-7 (diagonal) and 1.6e-6 (cross, Lamb's spline vs the layered table) over 0.1-300 Hz
+    assert diag < 1e-5 and cross < 1e-5, (diag, cross)
+
+
+def test_one_medium_profile_reproduces_the_half_space_machine_solve(couplings):
+    hs, same = couplings
+    case = _example_case(points=120)
+    machine, _ = machine_from_case(case)
+    soil = characterize_case(case)
+    f = np.geomspace(0.1, 200.0, 120)
+    kw = dict(machine=machine, soil=soil, speed=case["speed"], roughness_params=case["roughness"],
+              sinkage_band=(0.1, 150.0))
+    profile = layered.LayeredHalfSpace(thickness=(1.5,), c_p=(soil.c_p,) * 2, c_s=(soil.c_s,) * 2,
+                                       rho=(soil.rho,) * 2)
+    ground = mc.layered_ground_coupling(f, profile=profile, eta=soil.eta, positions=machine.positions(),
+                                        radii=machine.radii())
+    s0 = mc.solve(f, **kw)
+    s1 = mc.solve(f, ground=ground, **kw)
+    assert _rel(s1.z_rms, s0.z_rms) < 1e-5  # measured ~1e-6
+    assert abs(s1.a_w_driver / s0.a_w_driver - 1.0) < 1e-5
+
+
+def test_reciprocity_and_relabelling():
+    pos = np.array([[0.0, 0.0], [2.3, 0.4], [-1.2, 1.9]])
+    radii = np.array([0.15, 0.3, 0.22])
+    f = np.geomspace(1.0, 100.0, 12)
+    g = mc.layered_ground_coupling(f, profile=SOFT_OVER_STIFF, eta=ETA, positions=pos, radii=radii)
+    H = g.compliance
+    assert np.max(np.abs(H - np.swapaxes(H, 1, 2))) <= 1e-9 * np.max(np.abs(H))
+    perm = [2, 0, 1]
+    g2 = mc.layered_ground_coupling(f, profile=SOFT_OVER_STIFF, eta=ETA, positions=pos[perm], radii=radii[perm])
+    assert np.allclose(g2.compliance, H[:, perm][:, :, perm], rtol=1e-12, atol=0)
+    assert np.all(np.isfinite(H))
+
+
+def test_cross_terms_decay_with_spacing():
+    f = np.geomspace(0.5, 100.0, 15)
+    radii = np.array([0.2, 0.2])
+    ratio = {}
+    for d in (2.0, 20.0):
+        g = mc.layered_ground_coupling(f, profile=SOFT_OVER_STIFF, eta=ETA, positions=[[0, 0], [d, 0]], radii=radii)
+        ratio[d] = np.abs(g.compliance[:, 0, 1]) / np.abs(g.compliance[:, 0, 0])
+    assert np.all(ratio[20.0] < ratio[2.0])
+    assert np.all(ratio[2.0] < 1.0)
+
+
+def test_rayleigh_wavenumber_of_the_profile():
+    c_top, c_bottom = float(rayleigh_speed(C_P, C_S)), float(rayleigh_speed(750.0, 150.0))
+    k_same = mc.layered_rayleigh_wavenumber(F, SAME)
+    assert np.allclose(k_same, 2 * np.pi * F / c_top, rtol=1e-14)
+    c = 2 * np.pi * F / mc.layered_rayleigh_wavenumber(F, SOFT_OVER_STIFF)
+    # normal dispersion: from the half-space's Rayleigh speed (long waves) to the top layer's (short)
+    assert np.all(np.diff(c) <= 1e-9 * c[:-1])
+    assert abs(c[0] / c_bottom - 1.0) < 0.02 and abs(c[-1] / c_top - 1.0) < 1e-12
+    assert np.all((c >= c_top * (1 - 1e-9)) & (c <= c_bottom * 1.001))
+
+
+def test_soft_over_stiff_is_stiffer_below_its_layer_resonance():
+    hs = mc.ground_coupling(F, soil=_Soil, positions=POS, radii=RADII)
+    lay = mc.layered_ground_coupling(F, profile=SOFT_OVER_STIFF, eta=ETA, positions=POS, radii=RADII)
+    ratio = np.abs(lay.alpha[2]) / np.abs(hs.alpha[2])
+    f_layer = C_S / (4 * 1.5)  # quarter-wavelength shear resonance of the layer, 10 Hz
+    below = F < 0.5 * f_layer
+    # stiffer ground below: smaller compliance at long wavelengths (measured 0.87-0.89), bounded by the
+    # compliance of the stiff half-space itself (ratio of static compliances (60/150)^2 = 0.16)
+    assert np.all(ratio[below] < 0.9) and np.all(ratio[below] > (C_S / 150.0) ** 2)
+    # the layer's resonance amplifies the compliance above the half-space's (measured peak 1.17 near 17 Hz)
+    peak = F[np.argmax(ratio)]
+    assert ratio.max() > 1.1 and f_layer < peak < 3 * f_layer
+    # far above it the waves stay in the top layer: the half-space of the top layer, up to the weak
+    # reflections of the elastic interface (measured within 3.7 % over 100-300 Hz)
+    assert np.all(np.abs(ratio[F > 100.0] - 1.0) < 0.05)
+
+
+def test_soft_over_stiff_machine_sinkage():
+    case = _example_case(points=160)
+    machine, _ = machine_from_case(case)
+    soil = characterize_case(case)
+    f = np.geomspace(0.1, 200.0, 160)
+    kw = dict(machine=machine, soil=soil, speed=case["speed"], roughness_params=case["roughness"])
+    profile = layered.LayeredHalfSpace(thickness=(1.5,), c_p=(soil.c_p, 750.0), c_s=(soil.c_s, 150.0),
+                                       rho=(soil.rho,) * 2)  # the top layer is the case's soil
+    ground = mc.layered_ground_coupling(f, profile=profile, eta=soil.eta, positions=machine.positions(),
+                                        radii=machine.radii())
+    low = (0.1, 5.0)  # below the layer resonance: stiffer below -> smaller sinkage
+    z_hs, z_lay = (mc.solve(f, sinkage_band=low, ground=g, **kw).z_rms for g in (None, ground))
+    assert np.all(z_lay < z_hs)
+    full = (0.1, 150.0)  # the whole band: the layer resonance wins (measured +3 % front, +4 % rear)
+    z_hs, z_lay = (mc.solve(f, sinkage_band=full, ground=g, **kw).z_rms for g in (None, ground))
+    assert np.all(z_lay > z_hs) and np.all(z_lay < 1.1 * z_hs)
+
+
+@pytest.mark.parametrize("form", ["paper", "passive"])
+def test_passivity_sign_of_the_diagonal(form):
+    hs = mc.ground_coupling(F, soil=_Soil, positions=POS[:2], radii=RADII[:2], loss_factor_form=form)
+    lay = mc.layered_ground_coupling(F, profile=SOFT_OVER_STIFF, eta=ETA, positions=POS[:2], radii=RADII[:2],
+                                     loss_factor_form=form)
+    assert np.all(lay.alpha.imag < 0)  # the elastic receptance dissipates (Im alpha <= 0, e^{+i omega t})
+    idx = np.arange(2)
+    im_hs, im_lay = hs.compliance[:, idx, idx].imag, lay.compliance[:, idx, idx].imag
+    # eq (14) as printed turns Im H positive where Re alpha < 0 (mass-like, above ~120 Hz), on either
+    # ground at the same frequencies of this grid; the passive form keeps Im H <= 0 everywhere
+    assert np.array_equal(np.sign(im_lay), np.sign(im_hs))
+    if form == "passive":
+        assert np.all(im_lay < 0)
+    else:
+        assert np.any(im_lay > 0)
+
+
+def test_bad_profile_refused():
+    with pytest.raises(ValueError, match="profile"):
+        mc.layered_ground_coupling(F, profile=_Soil, eta=ETA, positions=POS, radii=RADII)
+    with pytest.raises(ValueError, match="overlap"):
+        mc.layered_ground_coupling(F, profile=SAME, eta=ETA, positions=[[0, 0], [0.3, 0]], radii=[0.2, 0.2])
+
+
+# ---------------------------------------------------------------------------
+# the study: soil.layers in a machine case
+# ---------------------------------------------------------------------------
+
+
+def _example_study():
+    return load_study(ROOT / "config" / "sites" / "two_axle_layered.yaml")
+
+
+def _example_case(points):
+    case = copy.deepcopy(_example_study()["cases"]["tractor_layered"])
+    case["frequency"] = {**case["frequency"], "max": 200.0, "points": points}
+    return validate_case(case)
+
+
+def test_example_site_solves_on_its_profile_and_sweeps():
+    case = _example_case(points=90)
+    case["machine"]["inflation_sweep"] = [1.0e5, 1.6e5]
+    case = validate_case(case)
+    sol, machine, _ = machine_solution(case)
+    hs_case = validate_case({**case, "soil": {k: v for k, v in case["soil"].items() if k != "layers"}})
+    sol_hs, _, _ = machine_solution(hs_case)
+    soil = characterize_case(case)
+    profile = layered.LayeredHalfSpace(thickness=(1.5,), c_p=(300.0, 750.0), c_s=(60.0, 150.0), rho=(soil.rho,) * 2)
+    expect = mc.layered_ground_coupling(sol.frequency, profile=profile, eta=soil.eta,
+                                        positions=machine.positions(), radii=machine.radii())
+    assert np.allclose(sol.ground.compliance, expect.compliance, rtol=1e-12, atol=0)
+    assert not np.allclose(sol.z_rms, sol_hs.z_rms, rtol=1e-3)
+    pressure, z, a_w, radius = inflation_sweep(case)
+    assert z.shape == (2, 4) and np.all(np.isfinite(z)) and np.all(np.isfinite(a_w))
+    # the sweep's solve at a pressure is the layered solve of that machine
+    assert np.all(np.diff(radius, axis=0) < 0)
+    at = validate_case({**case, "machine": {**case["machine"], "axles": {
+        n: {**ax, "inflation_pressure": 1.6e5} for n, ax in case["machine"]["axles"].items()}}})
+    assert np.allclose(z[1], machine_solution(at)[0].z_rms, rtol=1e-12)
+
+
+@pytest.mark.parametrize("key, block", [
+    ("wayside", {"y": {"min": 2.0, "max": 40.0, "points": 5}}),
+    ("passage", {"length": 50.0, "dx": 0.01}),
+    ("machine.sweep", {"inflation_pressure": [1e5, 2e5], "payload": [0.0], "ppv_distance": 10.0}),
+])
+def test_layered_machine_refuses_what_is_not_layered_aware(key, block):
+    study = copy.deepcopy(_example_study_raw())
+    case = study["cases"]["tractor_layered"]
+    if key == "machine.sweep":
+        case["machine"].pop("inflation_sweep")
+        case["machine"]["sweep"] = block
+    else:
+        case[key] = block
+    with pytest.raises(ConfigError, match=rf"{key}: not available on layered ground"):
+        validate_study(study)
+
+
+def test_example_site_is_valid_without_refused_blocks():
+    validate_study(_example_study_raw())
+
+
+def _example_study_raw():
+    return load_yaml(ROOT / "config" / "sites" / "two_axle_layered.yaml")
