@@ -9,7 +9,13 @@ import pytest
 from vsoil import layered
 from vsoil import machine as mc
 from vsoil.soil import rayleigh_speed
-from vsoil.study.config import ConfigError, load_study, load_yaml, validate_case, validate_study
+from vsoil.study.config import (
+    ConfigError,
+    load_study,
+    load_yaml,
+    validate_case,
+    validate_study,
+)
 from vsoil.study.machine import inflation_sweep, machine_from_case, machine_solution
 from vsoil.study.stages import characterize_case
 
@@ -51,8 +57,7 @@ def test_one_medium_profile_reproduces_the_half_space_coupling(couplings):
     assert diag < 1e-5 and cross < 1e-5, (diag, cross)
 
 
-def test_one_medium_profile_reproduces_the_half_space_machine_solve(couplings):
-    hs, same = couplings
+def test_one_medium_profile_reproduces_the_half_space_machine_solve():
     case = _example_case(points=120)
     machine, _ = machine_from_case(case)
     soil = characterize_case(case)
@@ -191,7 +196,7 @@ def test_example_site_solves_on_its_profile_and_sweeps():
                                         positions=machine.positions(), radii=machine.radii())
     assert np.allclose(sol.ground.compliance, expect.compliance, rtol=1e-12, atol=0)
     assert not np.allclose(sol.z_rms, sol_hs.z_rms, rtol=1e-3)
-    pressure, z, a_w, radius = inflation_sweep(case)
+    _, z, a_w, radius = inflation_sweep(case)
     assert z.shape == (2, 4) and np.all(np.isfinite(z)) and np.all(np.isfinite(a_w))
     # the sweep's solve at a pressure is the layered solve of that machine
     assert np.all(np.diff(radius, axis=0) < 0)
