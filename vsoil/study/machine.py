@@ -15,6 +15,11 @@ one track it is M b/L and M a/L, and a single axle under the centre of mass carr
 contact patch is then the statics of the body on its springs in series (k_susp, k_tire),
 plus the unsprung weight m_w g; for the statically determinate layouts it is again the share.
 
+Layered ground: a case with ``soil.layers`` is solved on that profile
+(:func:`vsoil.machine.layered_ground_coupling` in :func:`machine_solution`, so also in
+:func:`inflation_sweep`); its wayside field, time-domain passage and ``machine.sweep`` use the
+half-space and are refused by the config there (docs/machine.md, section 10).
+
 Wayside field (:func:`machine_wayside`): the contact forces of every wheel, per uncorrelated
 input component, drive Lamb's point load from each wheel's position, summed coherently
 (:mod:`vsoil.machine_field`), on the receiver grid and at the named receivers of the case's
