@@ -1018,7 +1018,7 @@ def layered_ground_coupling(frequency, *, profile, eta, positions, radii, loss_f
     :func:`vsoil.layered.receptance` (radius r_i; the quarter car's K_soil on layered
     ground, :mod:`vsoil.study.layered`); off-diagonal
 
-    .. math:: H_{ij} = rac{G_L(d, f)\, D_i D_j}{\sqrt{c_i c_j}},
+    .. math:: H_{ij} = \frac{G_L(d, f)\, D_i D_j}{\sqrt{c_i c_j}},
 
     G_L = :func:`vsoil.layered.point_load_table` at the centre distance d (the
     layered surface Green's function of a vertical point load; one wavenumber path per
