@@ -9,7 +9,7 @@ partially coherent tracks). Measured in the same run (best of ``--repeat``):
   (``ground=``), the use in a sweep over vehicle parameters;
 - ``machine.solve`` building the ground itself (Lamb's point load at each of
   the 3 distinct wheel spacings, 2000 frequencies each, by
-  ``machine.lamb_point_load``), once; the first ``ground_coupling`` call also
+  ``coupling.lamb_point_load``), once; the first ``ground_coupling`` call also
   builds the per-soil spline table and switch check.
 
 Prints the times and the ratios to 4 x the single-wheel solve; target: the
@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from vsoil import linear
+from vsoil import coupling, linear
 from vsoil import machine as mc
 from vsoil.study.config import load_study
 from vsoil.study.stages import case_frequencies, characterize_case, vehicle_from_config
@@ -68,7 +68,7 @@ def main():
     linear.solve(f, vehicle=veh, radius=r, **kw)  # warm the receptance grids
     t_lin, _ = best(lambda: linear.solve(f, vehicle=veh, radius=r, **kw), args.repeat)
     t0 = time.perf_counter()
-    ground = mc.ground_coupling(f, soil=soil, positions=m.positions(), radii=m.radii(),
+    ground = coupling.ground_coupling(f, soil=soil, positions=m.positions(), radii=m.radii(),
                                 loss_factor_form=kw["loss_factor_form"])
     t_ground = time.perf_counter() - t0
     t_pre, sol = best(lambda: mc.solve(f, machine=m, ground=ground, coherence=coh, **kw), args.repeat)

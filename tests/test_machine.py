@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from vsoil import farfield, linear
+from vsoil import coupling, farfield, linear
 from vsoil import machine as mc
 from vsoil.soil import rayleigh_speed
 from vsoil.study.stages import case_frequencies, characterize_case
@@ -179,8 +179,8 @@ def test_vehicle_stiffness_is_reciprocal():
 def test_cross_receptance_is_reciprocal_for_unequal_patches():
     """Patch i loaded, patch j averaged, and the reverse, with independent quadrature nodes."""
     for f in (3.0, 25.0):
-        ij = mc.patch_averaged_cross_receptance(2.0, f, radius_i=0.15, radius_j=0.3, n_table=100, **CLAY)
-        ji = mc.patch_averaged_cross_receptance(2.0, f, radius_i=0.3, radius_j=0.15, n_table=100, **CLAY)
+        ij = coupling.patch_averaged_cross_receptance(2.0, f, radius_i=0.15, radius_j=0.3, n_table=100, **CLAY)
+        ji = coupling.patch_averaged_cross_receptance(2.0, f, radius_i=0.3, radius_j=0.15, n_table=100, **CLAY)
         assert abs(ij - ji) <= 1e-9 * abs(ij)
 
 
@@ -189,7 +189,7 @@ def test_coupled_system_is_reciprocal(soil):
     ground (H) and vehicle (K_veh) both reciprocal, four wheels on two tracks."""
     m = _two_axle(track_width=2.0)
     f = np.geomspace(0.5, 40, 12)
-    gc = mc.ground_coupling(f, soil=soil, positions=m.positions(), radii=m.radii())
+    gc = coupling.ground_coupling(f, soil=soil, positions=m.positions(), radii=m.radii())
     unit = np.repeat(np.eye(4)[:, :, None], f.size, axis=2) + 0j
     F = mc._respond(m, 2 * np.pi * f, gc.compliance, unit)[0]  # (input, wheel, f)
     assert np.max(np.abs(F - np.swapaxes(F, 0, 1))) <= 1e-9 * np.max(np.abs(F))
@@ -202,9 +202,9 @@ def test_centre_distance_approximation_against_the_patch_average():
     c_r = float(rayleigh_speed(CLAY["c_p"], CLAY["c_s"]))
     for d, f, tol_centre, tol_disk in ((3.0, 10.0, 0.011, 0.003), (3.0, 30.0, None, 0.022),
                                        (1.0, 10.0, 0.011, 0.011)):
-        ref = mc.patch_averaged_cross_receptance(d, f, radius_i=R, radius_j=R, n_table=150, **CLAY)
+        ref = coupling.patch_averaged_cross_receptance(d, f, radius_i=R, radius_j=R, n_table=150, **CLAY)
         g = complex(farfield.point_load_displacement(d, f, **CLAY))
-        D = float(mc.disk_average_factor(2 * np.pi * f / c_r, R)) ** 2
+        D = float(coupling.disk_average_factor(2 * np.pi * f / c_r, R)) ** 2
         if tol_centre is not None:
             assert abs(g / ref - 1) < tol_centre
         else:
@@ -219,13 +219,13 @@ def test_fast_point_load_matches_the_exact_integral(c_p, c_s, rho):
     r0 = np.concatenate([np.geomspace(1e-3, 16, 40), np.geomspace(16, 300, 40)])
     f = 10.0
     d = r0 * c_s / (2 * np.pi * f)
-    fast = mc.lamb_point_load(d, f, c_p=c_p, c_s=c_s, rho=rho)
+    fast = coupling.lamb_point_load(d, f, c_p=c_p, c_s=c_s, rho=rho)
     exact = farfield.point_load_displacement(d, f, c_p=c_p, c_s=c_s, rho=rho)
     assert np.max(np.abs(fast / exact - 1)) < 5e-7
     nu = 0.5 * (c_p**2 - 2 * c_s**2) / (c_p**2 - c_s**2)
-    assert mc._branch_switch(nu) == 16.0
+    assert coupling._branch_switch(nu) == 16.0
     # the Rayleigh pole and the leaky pole of the continued sheet are there
-    assert len(mc._leaky_poles(nu)) == 1
+    assert len(coupling._leaky_poles(nu)) == 1
 
 
 def test_fast_point_load_falls_back_to_the_exact_integral():
@@ -233,9 +233,9 @@ def test_fast_point_load_falls_back_to_the_exact_integral():
     moderate k_S r, the runtime check refuses the branch-line form, the exact integral
     is used."""
     kw = dict(c_p=2.0, c_s=1.0, rho=1000.0)
-    assert mc._branch_switch(1.0 / 3.0) == np.inf
+    assert coupling._branch_switch(1.0 / 3.0) == np.inf
     d = np.array([0.5, 3.0, 20.0])
-    assert np.array_equal(mc.lamb_point_load(d, 1.0, **kw), farfield.point_load_displacement(d, 1.0, **kw))
+    assert np.array_equal(coupling.lamb_point_load(d, 1.0, **kw), farfield.point_load_displacement(d, 1.0, **kw))
 
 
 def test_cross_terms_decay_like_the_rayleigh_wave(soil):
@@ -243,7 +243,7 @@ def test_cross_terms_decay_like_the_rayleigh_wave(soil):
     d = np.array([20.0, 40.0, 80.0])
     h = []
     for dist in d:
-        gc = mc.ground_coupling(f, soil=soil, positions=[[0, 0], [dist, 0]], radii=[R, R])
+        gc = coupling.ground_coupling(f, soil=soil, positions=[[0, 0], [dist, 0]], radii=[R, R])
         H = gc.compliance[0]
         assert H[0, 1] == H[1, 0]
         h.append(abs(H[0, 1]))
@@ -255,7 +255,7 @@ def test_cross_terms_decay_like_the_rayleigh_wave(soil):
     assert h[-1] / abs(H[0, 0]) < 0.01
     # material attenuation on the path: exp(-eta k_R d / 2) on top
     c_r = float(rayleigh_speed(float(soil.c_p), float(soil.c_s)))
-    gc = mc.ground_coupling(f, soil=soil, positions=[[0, 0], [40.0, 0]], radii=[R, R],
+    gc = coupling.ground_coupling(f, soil=soil, positions=[[0, 0], [40.0, 0]], radii=[R, R],
                             attenuation_loss_factor=0.05)
     assert_allclose(abs(gc.compliance[0, 0, 1]) / h[1], np.exp(-0.025 * 2 * np.pi * 20 / c_r * 40.0),
                     rtol=1e-12)
@@ -295,7 +295,7 @@ def test_far_apart_wheels_with_damping_are_independent(ref, soil):
     m = _two_axle(a=a, b=b)
     f = np.geomspace(1.0, 30, 40)
     kw = _kw(ref, soil, f)
-    ground = mc.ground_coupling(f, soil=soil, positions=m.positions(), radii=m.radii(),
+    ground = coupling.ground_coupling(f, soil=soil, positions=m.positions(), radii=m.radii(),
                                 attenuation_loss_factor=0.1)
     coupled = mc.solve(f, machine=m, ground=ground, **kw)
     alone = mc.solve(f, machine=m, cross="none", **kw)
@@ -342,7 +342,7 @@ def test_symmetric_machine_does_not_roll_on_identical_tracks(ref, soil):
     m = _two_axle(track_width=2.0)
     f = np.geomspace(0.5, 20, 25)
     kw = _kw(ref, soil, f)
-    ground = mc.ground_coupling(f, soil=soil, positions=m.positions(), radii=m.radii())
+    ground = coupling.ground_coupling(f, soil=soil, positions=m.positions(), radii=m.radii())
     same = mc.solve(f, machine=m, ground=ground, **kw)
     assert same.body_dofs == ("bounce", "pitch", "roll") and same.F.shape == (1, 4, f.size)
     assert np.max(np.abs(same.body[0, 2])) < 1e-12 * np.max(np.abs(same.body[0, 1]))
@@ -358,9 +358,9 @@ def test_symmetric_machine_does_not_roll_on_identical_tracks(ref, soil):
 
 def test_bad_input_is_refused(soil):
     with pytest.raises(ValueError):
-        mc.ground_coupling([1.0, 2.0], soil=soil, positions=[[0, 0], [0.3, 0]], radii=[R, R])
+        coupling.ground_coupling([1.0, 2.0], soil=soil, positions=[[0, 0], [0.3, 0]], radii=[R, R])
     with pytest.raises(ValueError):
-        mc.ground_coupling([1.0, 2.0], soil=soil, positions=[[0, 0]], radii=[R], cross="maybe")
+        coupling.ground_coupling([1.0, 2.0], soil=soil, positions=[[0, 0]], radii=[R], cross="maybe")
     with pytest.raises(ValueError):
         mc.Wheel(x=0.0, y=0.0, unsprung_mass=-1.0, tire_stiffness=1e5, tire_loss_factor=0.0,
                  suspension_stiffness=1e5, suspension_damping=0.0, contact_radius=0.1)

@@ -1,4 +1,4 @@
-"""The whole machine on layered ground: vsoil.machine.layered_ground_coupling and the machine stage on soil.layers."""
+"""The whole machine on layered ground: vsoil.coupling.layered_ground_coupling and the machine stage on soil.layers."""
 
 import copy
 from pathlib import Path
@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from vsoil import layered
+from vsoil import coupling, layered
 from vsoil import machine as mc
 from vsoil.soil import rayleigh_speed
 from vsoil.study.config import (
@@ -42,8 +42,8 @@ def _rel(a, b):
 
 @pytest.fixture(scope="module")
 def couplings():
-    hs = mc.ground_coupling(F, soil=_Soil, positions=POS, radii=RADII)
-    same = mc.layered_ground_coupling(F, profile=SAME, eta=ETA, positions=POS, radii=RADII)
+    hs = coupling.ground_coupling(F, soil=_Soil, positions=POS, radii=RADII)
+    same = coupling.layered_ground_coupling(F, profile=SAME, eta=ETA, positions=POS, radii=RADII)
     return hs, same
 
 
@@ -66,7 +66,7 @@ def test_one_medium_profile_reproduces_the_half_space_machine_solve():
               sinkage_band=(0.1, 150.0))
     profile = layered.LayeredHalfSpace(thickness=(1.5,), c_p=(soil.c_p,) * 2, c_s=(soil.c_s,) * 2,
                                        rho=(soil.rho,) * 2)
-    ground = mc.layered_ground_coupling(f, profile=profile, eta=soil.eta, positions=machine.positions(),
+    ground = coupling.layered_ground_coupling(f, profile=profile, eta=soil.eta, positions=machine.positions(),
                                         radii=machine.radii())
     s0 = mc.solve(f, **kw)
     s1 = mc.solve(f, ground=ground, **kw)
@@ -78,11 +78,11 @@ def test_reciprocity_and_relabelling():
     pos = np.array([[0.0, 0.0], [2.3, 0.4], [-1.2, 1.9]])
     radii = np.array([0.15, 0.3, 0.22])
     f = np.geomspace(1.0, 100.0, 12)
-    g = mc.layered_ground_coupling(f, profile=SOFT_OVER_STIFF, eta=ETA, positions=pos, radii=radii)
+    g = coupling.layered_ground_coupling(f, profile=SOFT_OVER_STIFF, eta=ETA, positions=pos, radii=radii)
     H = g.compliance
     assert np.max(np.abs(H - np.swapaxes(H, 1, 2))) <= 1e-9 * np.max(np.abs(H))
     perm = [2, 0, 1]
-    g2 = mc.layered_ground_coupling(f, profile=SOFT_OVER_STIFF, eta=ETA, positions=pos[perm], radii=radii[perm])
+    g2 = coupling.layered_ground_coupling(f, profile=SOFT_OVER_STIFF, eta=ETA, positions=pos[perm], radii=radii[perm])
     assert np.allclose(g2.compliance, H[:, perm][:, :, perm], rtol=1e-12, atol=0)
     assert np.all(np.isfinite(H))
 
@@ -92,7 +92,7 @@ def test_cross_terms_decay_with_spacing():
     radii = np.array([0.2, 0.2])
     ratio = {}
     for d in (2.0, 20.0):
-        g = mc.layered_ground_coupling(f, profile=SOFT_OVER_STIFF, eta=ETA, positions=[[0, 0], [d, 0]], radii=radii)
+        g = coupling.layered_ground_coupling(f, profile=SOFT_OVER_STIFF, eta=ETA, positions=[[0, 0], [d, 0]], radii=radii)
         ratio[d] = np.abs(g.compliance[:, 0, 1]) / np.abs(g.compliance[:, 0, 0])
     assert np.all(ratio[20.0] < ratio[2.0])
     assert np.all(ratio[2.0] < 1.0)
@@ -100,9 +100,9 @@ def test_cross_terms_decay_with_spacing():
 
 def test_rayleigh_wavenumber_of_the_profile():
     c_top, c_bottom = float(rayleigh_speed(C_P, C_S)), float(rayleigh_speed(750.0, 150.0))
-    k_same = mc.layered_rayleigh_wavenumber(F, SAME)
+    k_same = coupling.layered_rayleigh_wavenumber(F, SAME)
     assert np.allclose(k_same, 2 * np.pi * F / c_top, rtol=1e-14)
-    c = 2 * np.pi * F / mc.layered_rayleigh_wavenumber(F, SOFT_OVER_STIFF)
+    c = 2 * np.pi * F / coupling.layered_rayleigh_wavenumber(F, SOFT_OVER_STIFF)
     # normal dispersion: from the half-space's Rayleigh speed (long waves) to the top layer's (short)
     assert np.all(np.diff(c) <= 1e-9 * c[:-1])
     assert abs(c[0] / c_bottom - 1.0) < 0.02 and abs(c[-1] / c_top - 1.0) < 1e-12
@@ -110,8 +110,8 @@ def test_rayleigh_wavenumber_of_the_profile():
 
 
 def test_soft_over_stiff_is_stiffer_below_its_layer_resonance():
-    hs = mc.ground_coupling(F, soil=_Soil, positions=POS, radii=RADII)
-    lay = mc.layered_ground_coupling(F, profile=SOFT_OVER_STIFF, eta=ETA, positions=POS, radii=RADII)
+    hs = coupling.ground_coupling(F, soil=_Soil, positions=POS, radii=RADII)
+    lay = coupling.layered_ground_coupling(F, profile=SOFT_OVER_STIFF, eta=ETA, positions=POS, radii=RADII)
     ratio = np.abs(lay.alpha[2]) / np.abs(hs.alpha[2])
     f_layer = C_S / (4 * 1.5)  # quarter-wavelength shear resonance of the layer, 10 Hz
     below = F < 0.5 * f_layer
@@ -134,7 +134,7 @@ def test_soft_over_stiff_machine_sinkage():
     kw = dict(machine=machine, soil=soil, speed=case["speed"], roughness_params=case["roughness"])
     profile = layered.LayeredHalfSpace(thickness=(1.5,), c_p=(soil.c_p, 750.0), c_s=(soil.c_s, 150.0),
                                        rho=(soil.rho,) * 2)  # the top layer is the case's soil
-    ground = mc.layered_ground_coupling(f, profile=profile, eta=soil.eta, positions=machine.positions(),
+    ground = coupling.layered_ground_coupling(f, profile=profile, eta=soil.eta, positions=machine.positions(),
                                         radii=machine.radii())
     low = (0.1, 5.0)  # below the layer resonance: stiffer below -> smaller sinkage
     z_hs, z_lay = (mc.solve(f, sinkage_band=low, ground=g, **kw).z_rms for g in (None, ground))
@@ -146,8 +146,8 @@ def test_soft_over_stiff_machine_sinkage():
 
 @pytest.mark.parametrize("form", ["paper", "passive"])
 def test_passivity_sign_of_the_diagonal(form):
-    hs = mc.ground_coupling(F, soil=_Soil, positions=POS[:2], radii=RADII[:2], loss_factor_form=form)
-    lay = mc.layered_ground_coupling(F, profile=SOFT_OVER_STIFF, eta=ETA, positions=POS[:2], radii=RADII[:2],
+    hs = coupling.ground_coupling(F, soil=_Soil, positions=POS[:2], radii=RADII[:2], loss_factor_form=form)
+    lay = coupling.layered_ground_coupling(F, profile=SOFT_OVER_STIFF, eta=ETA, positions=POS[:2], radii=RADII[:2],
                                      loss_factor_form=form)
     assert np.all(lay.alpha.imag < 0)  # the elastic receptance dissipates (Im alpha <= 0, e^{+i omega t})
     idx = np.arange(2)
@@ -163,9 +163,9 @@ def test_passivity_sign_of_the_diagonal(form):
 
 def test_bad_profile_refused():
     with pytest.raises(ValueError, match="profile"):
-        mc.layered_ground_coupling(F, profile=_Soil, eta=ETA, positions=POS, radii=RADII)
+        coupling.layered_ground_coupling(F, profile=_Soil, eta=ETA, positions=POS, radii=RADII)
     with pytest.raises(ValueError, match="overlap"):
-        mc.layered_ground_coupling(F, profile=SAME, eta=ETA, positions=[[0, 0], [0.3, 0]], radii=[0.2, 0.2])
+        coupling.layered_ground_coupling(F, profile=SAME, eta=ETA, positions=[[0, 0], [0.3, 0]], radii=[0.2, 0.2])
 
 
 # ---------------------------------------------------------------------------
@@ -192,7 +192,7 @@ def test_example_site_solves_on_its_profile_and_sweeps():
     sol_hs, _, _ = machine_solution(hs_case)
     soil = characterize_case(case)
     profile = layered.LayeredHalfSpace(thickness=(1.5,), c_p=(300.0, 750.0), c_s=(60.0, 150.0), rho=(soil.rho,) * 2)
-    expect = mc.layered_ground_coupling(sol.frequency, profile=profile, eta=soil.eta,
+    expect = coupling.layered_ground_coupling(sol.frequency, profile=profile, eta=soil.eta,
                                         positions=machine.positions(), radii=machine.radii())
     assert np.allclose(sol.ground.compliance, expect.compliance, rtol=1e-12, atol=0)
     assert not np.allclose(sol.z_rms, sol_hs.z_rms, rtol=1e-3)

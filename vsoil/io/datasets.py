@@ -363,8 +363,8 @@ def machine_dataset(solution, machine, case, soil, *, wheel_names, loads, sweep=
             data.update(part[1])
     attrs = _base_attrs(case, "machine solve")
     attrs["ground_cross"] = str(s.ground.cross)
-    attrs["ground"] = ("layered profile of soil.layers (vsoil.machine.layered_ground_coupling)"
-                       if case["soil"].get("layers") else "half-space of soil.c_p, soil.c_s (vsoil.machine.ground_coupling)")
+    attrs["ground"] = ("layered profile of soil.layers (vsoil.coupling.layered_ground_coupling)"
+                       if case["soil"].get("layers") else "half-space of soil.c_p, soil.c_s (vsoil.coupling.ground_coupling)")
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 def _split_complex(ds):

@@ -16,7 +16,7 @@ contact patch is then the statics of the body on its springs in series (k_susp, 
 plus the unsprung weight m_w g; for the statically determinate layouts it is again the share.
 
 Layered ground: a case with ``soil.layers`` is solved on that profile
-(:func:`vsoil.machine.layered_ground_coupling` in :func:`machine_solution`, so also in
+(:func:`vsoil.coupling.layered_ground_coupling` in :func:`machine_solution`, so also in
 :func:`inflation_sweep`); its wayside field, time-domain passage and ``machine.sweep`` use the
 half-space and are refused by the config there (docs/machine.md, section 10).
 
@@ -40,7 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import assessment, machine_field, tyre
+from .. import assessment, coupling, machine_field, tyre
 from .. import machine as mc
 from .._docstrings import expand_module
 from ..vehicle import suspension_damping, suspension_stiffness
@@ -350,15 +350,15 @@ def machine_solution(case, soil=None, receptance_method="fast", ground=None):
     """Run :func:`vsoil.machine.solve` for a validated machine case.
 
     On a layered site (``soil.layers``) the ground compliance is that of the layered
-    profile (:func:`vsoil.machine.layered_ground_coupling`, the soil's eq (14) loss factor);
-    otherwise the half-space's of the case's c_p, c_s (:func:`vsoil.machine.ground_coupling`).
+    profile (:func:`vsoil.coupling.layered_ground_coupling`, the soil's eq (14) loss factor);
+    otherwise the half-space's of the case's c_p, c_s (:func:`vsoil.coupling.ground_coupling`).
 
     Parameters
     ----------
     case : mapping
         Validated case with a ``machine`` block.
     {stage_options}
-    ground : vsoil.machine.GroundCoupling, optional
+    ground : vsoil.coupling.GroundCoupling, optional
         Ground compliance built for the same frequency grid and contacts (e.g. the
         ``solution.ground`` of the same machine at another speed).
 
@@ -384,7 +384,7 @@ def machine_solution(case, soil=None, receptance_method="fast", ground=None):
     if ground is None and layers:  # the layered ground (soil.layers): its disk receptances and Green's function
         from .layered import profile_from_layers
 
-        ground = mc.layered_ground_coupling(f, profile=profile_from_layers(layers, rho=float(soil.rho)),
+        ground = coupling.layered_ground_coupling(f, profile=profile_from_layers(layers, rho=float(soil.rho)),
                                             eta=float(soil.eta), positions=machine.positions(),
                                             radii=machine.radii(), loss_factor_form=case["soil"]["loss_factor_form"],
                                             cross=spec["ground_cross"])
