@@ -193,7 +193,7 @@ $defs:
           driver_seat: {type: array, minItems: 2, maxItems: 2, items: {type: number}, default: [0.0, 0.0], description: "Driver's seat [x, y] from the centre of mass, y to the left [m]; a_w (ISO 2631-1 W_k) is evaluated there."}
           carcass_pressure: {type: number, minimum: 0, default: 0.0, description: "Carcass contribution p_c to the mean contact pressure p_i + p_c of the tyres given by inflation_pressure [Pa] (vsoil.tyre)."}
           track_coherence: {enum: [isotropic, identical], default: isotropic, description: "Roughness of the second track: isotropic = partially coherent (Dodds & Robson 1973, vsoil.machine.isotropic_coherence), identical = the same profile as the first track."}
-          ground_cross: {enum: [rayleigh_disk, centre, none], default: rayleigh_disk, description: "Ground coupling between the patches (vsoil.machine.ground_coupling): Lamb's point load with the Rayleigh disk factors, at the centre distance, or none."}
+          ground_cross: {enum: [rayleigh_disk, centre, none], default: rayleigh_disk, description: "Ground coupling between the patches (vsoil.coupling.ground_coupling): Lamb's point load with the Rayleigh disk factors, at the centre distance, or none."}
           inflation_sweep: {type: array, minItems: 2, maxItems: 16, items: {$ref: "#/$defs/positive"}, description: "Optional inflation pressures [Pa]: the machine stage also solves the machine with every tyre at each of them (all axles by inflation_pressure), for z_rms per wheel and a_w against the pressure (machine_pressure.png)."}
           sweep:
             type: object
