@@ -386,3 +386,18 @@ def test_rigid_suspension_and_tyre_give_models_2_and_3():
     m2 = mc.Machine(body_mass=M_S, pitch_inertia=1.0, wheels=(w2,))
     model2 = Vehicle("unsuspended_rigid", M_S + M_U)
     assert_allclose(m2.dynamic_stiffness(omega)[:, 0, 0], model2.dynamic_stiffness(omega), rtol=1e-12)
+
+
+def test_contact_filter_gain_is_the_psd_ratio_and_finite_where_the_psd_underflows():
+    """sqrt(S_YY(r_w)/S_YY(r_ref)) of eq (35); at 1 m/s the filtered PSD underflows to 0 near 1 kHz, where
+    the gain must stay finite (the input there is 0) instead of 0/0."""
+    rough = {"c_sp": 3.0e-4, "n": 1.6, "contact_filter": "a", "n_filtered": 5.0}
+    f = np.array([1.0, 10.0, 100.0, 1000.0])
+    g = mc.contact_filter_gain(f, radii=[0.2, 0.3], reference_radius=0.2, speed=1.0, roughness_params=rough)
+    ref = linear.input_spectrum(f, speed=1.0, radius=0.2, roughness_params=rough).S_YY
+    big = linear.input_spectrum(f, speed=1.0, radius=0.3, roughness_params=rough).S_YY
+    assert np.all(g[0] == 1.0) and np.all(np.isfinite(g))
+    ok = ref > 0
+    np.testing.assert_allclose(g[1][ok], np.sqrt(big[ok] / ref[ok]), rtol=1e-14)
+    assert np.all(g[1][ok] < 1.0 + 1e-12)  # a larger patch filters more
+    assert np.all(g[1][~ok] == 1.0)

@@ -87,6 +87,7 @@ __all__ = [
     "isotropic_coherence",
     "isotropic_coherence_quadrature",
     "wheel_inputs",
+    "contact_filter_gain",
     "solve",
 ]
 
@@ -640,6 +641,44 @@ def isotropic_coherence_quadrature(wavenumber, track_width, exponent):
     return num / den
 
 
+def contact_filter_gain(frequency, *, radii, reference_radius, speed, roughness_params):
+    """Amplitude gain of each wheel's contact filter against the reference radius's (eq 35).
+
+    The roughness input of a wheel of patch radius r_w is that of the reference patch scaled
+    by sqrt(S_YY(r_w) / S_YY(r_ref)), with S_YY of :func:`vsoil.linear.input_spectrum`
+    (the same track seen through another contact filter).
+
+    Parameters
+    ----------
+    frequency : array_like
+        Frequencies f, > 0 [Hz].
+    radii : array_like
+        Contact radii of the wheels [m].
+    reference_radius : float
+        Radius r_ref of the reference input spectrum [m].
+    speed : float
+        Vehicle speed :term:`V` [m/s].
+    roughness_params : mapping
+        The roughness block (:func:`vsoil.linear.input_spectrum`).
+
+    Returns
+    -------
+    numpy.ndarray
+        Gain per wheel and frequency, shape (wheels, frequencies) [-]; 1 where r_w = r_ref
+        and where S_YY(r_ref) underflows to 0 (there the input itself is 0).
+    """
+    f = np.asarray(frequency, float)
+    ref = linear.input_spectrum(f, speed=speed, radius=float(reference_radius), roughness_params=roughness_params).S_YY
+    gain = np.ones((len(radii), f.size))
+    for w, rw in enumerate(radii):
+        if rw != reference_radius:
+            S_w = linear.input_spectrum(f, speed=speed, radius=float(rw), roughness_params=roughness_params).S_YY
+            # where the reference PSD underflows to 0 (slow speeds near 1 kHz) the input is 0 whatever the
+            # gain: 1 there, not 0/0
+            gain[w] = np.sqrt(np.divide(S_w, ref, out=np.ones_like(S_w), where=ref > 0))
+    return gain
+
+
 def wheel_inputs(frequency, *, positions, speed, coherence=None):
     """Compute the roughness at each wheel per unit roughness at the centre of gravity.
 
@@ -887,11 +926,8 @@ def solve(frequency, *, machine, soil, speed, roughness_params, sinkage_band, gr
             and np.allclose(ground.radii, radii)):
         raise ValueError("ground was built for another frequency grid or other contacts")
     E = wheel_inputs(f, positions=machine.positions(), speed=speed, coherence=coherence)
-    scale = np.ones((machine.n_wheels, f.size))
-    for w, rw in enumerate(radii):
-        if rw != r_ref:
-            S_w = linear.input_spectrum(f, speed=speed, radius=float(rw), roughness_params=roughness_params).S_YY
-            scale[w] = np.sqrt(S_w / S_YY)
+    scale = contact_filter_gain(f, radii=radii, reference_radius=r_ref, speed=speed,
+                                roughness_params=roughness_params)
     inputs = E * scale[None]
     Yw = inputs * Y[None, None, :]
     F, U, Yv, b = _respond(machine, omega, ground.compliance, Yw)

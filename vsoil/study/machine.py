@@ -36,6 +36,7 @@ frequency-domain dynamic sinkage, labelled as such.
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,6 +46,7 @@ from .. import machine as mc
 from .._docstrings import expand_module
 from ..vehicle import suspension_damping, suspension_stiffness
 from .config import ConfigError, case_frequencies, validate_case
+from .progress import LOGGER
 from .stages import characterize_case
 from .wayside import _axis
 
@@ -712,12 +714,31 @@ def machine_stage(case, *, soil=None, receptance_method="fast"):
 
     case = validate_case(case)
     soil = characterize_case(case) if soil is None else soil
+    t0 = time.perf_counter()
     solution, machine, loads = machine_solution(case, soil=soil, receptance_method=receptance_method)
-    sweep = (inflation_sweep(case, soil=soil, receptance_method=receptance_method)
-             if "inflation_sweep" in case["machine"] else None)
-    grid = (machine_grid_sweep(case, soil=soil, receptance_method=receptance_method, rut=sweep_rut(case))
-            if "sweep" in case["machine"] else None)
-    wayside = None if case["soil"].get("layers") else machine_wayside(case, solution, machine, soil)
+    LOGGER.info("solved %d wheels x %d frequencies in %.3f s; z_rms = %s m; a_w = %.4g m/s^2 (rigid %.4g)",
+                machine.n_wheels, solution.frequency.size, time.perf_counter() - t0,
+                ", ".join(f"{z:.4g}" for z in solution.z_rms), solution.a_w_driver, solution.a_w_driver_rigid)
+    sweep = wayside = grid = None
+    if "inflation_sweep" in case["machine"]:
+        t0 = time.perf_counter()
+        sweep = inflation_sweep(case, soil=soil, receptance_method=receptance_method)
+        LOGGER.info("inflation sweep of %d pressures in %.3f s; a_w = %s m/s^2", sweep[0].size,
+                    time.perf_counter() - t0, ", ".join(f"{a:.4g}" for a in sweep[2]))
+    if not case["soil"].get("layers"):
+        t0 = time.perf_counter()
+        wayside = machine_wayside(case, solution, machine, soil)
+        LOGGER.info("wayside field of %d contacts on %d x %d receivers in %.3f s: max PPV %.4g mm/s, worst DIN "
+                    "4150-3 ratio %.3g, interpolation error %.2g; receivers %s", machine.n_wheels,
+                    wayside.map.x.size, wayside.map.y.size, time.perf_counter() - t0, 1e3 * wayside.map.ppv.max(),
+                    wayside.din_ratio.max(), wayside.map.interpolation_error,
+                    ", ".join(f"{n} {1e3 * v:.4g} mm/s" for n, v in zip(wayside.receivers, wayside.receiver_ppv)))
+    if "sweep" in case["machine"]:
+        t0 = time.perf_counter()
+        rut = sweep_rut(case)
+        grid = machine_grid_sweep(case, soil=soil, receptance_method=receptance_method, rut=rut)
+        LOGGER.info("operator's sweep of %d points in %.3f s (rut: %s)", grid.a_w.size, time.perf_counter() - t0,
+                    "time-domain machine passages" if rut is not None else "none (no passage block), z_rms shown")
     return machine_dataset(solution, machine, case, soil, wheel_names=wheel_names(case), loads=loads,
                            sweep=sweep, wayside=wayside, grid=grid)
 

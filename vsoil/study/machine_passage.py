@@ -23,7 +23,6 @@ from .. import machine as mc
 from .._docstrings import expand_module, library
 from ..compaction import proctor_hardening
 from ..farfield import moving_sources_field
-from ..linear import input_spectrum
 from ..machine_passage import simulate_machine_passage, track_of
 from ..roughness import roughness_realization
 from .config import validate_case
@@ -66,17 +65,12 @@ def _second_track(case, profile, p, radius):
 
 
 def _input_gain(case, machine, profile):
-    """sqrt(S_YY(r_w) / S_YY(r_ref)) of eq (35) on the profile's rfft lines, per wheel."""
-    radii = machine.radii()
-    r_ref = float(radii.min())
+    """sqrt(S_YY(r_w) / S_YY(r_ref)) of eq (35) on the profile's rfft lines, per wheel (1 on the mean line)."""
     speed = float(case["speed"])
     f = np.arange(1, profile.height.size // 2 + 1) * speed / profile.length
-    ref = input_spectrum(f, speed=speed, radius=r_ref, roughness_params=case["roughness"]).S_YY
-    gain = np.ones((radii.size, f.size + 1))
-    for w, r in enumerate(radii):
-        if r != r_ref:
-            S = input_spectrum(f, speed=speed, radius=float(r), roughness_params=case["roughness"]).S_YY
-            gain[w, 1:] = np.sqrt(S / ref)
+    gain = np.ones((machine.n_wheels, f.size + 1))
+    gain[:, 1:] = mc.contact_filter_gain(f, radii=machine.radii(), reference_radius=float(machine.radii().min()),
+                                         speed=speed, roughness_params=case["roughness"])
     return gain
 
 
