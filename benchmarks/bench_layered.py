@@ -30,6 +30,7 @@ import numpy as np
 from vsoil.ground import farfield as ff
 from vsoil.ground import halfspace as hs
 from vsoil.ground import layered as lay
+from vsoil.ground import layered_paths
 
 PROFILE = lay.LayeredHalfSpace(thickness=(1.0, 2.0), c_p=(300.0, 450.0, 800.0),
                                c_s=(100.0, 180.0, 350.0), rho=(1600.0, 1800.0, 2000.0),
@@ -76,12 +77,12 @@ def main():
     t_hom, _ = _best(lambda: hs.receptance(f, c_p=PROFILE.c_p[0], c_s=PROFILE.c_s[0], rho=PROFILE.rho[0],
                                            radius=RADIUS), args.repeat)
     sub = slice(None, None, 50)
-    chunk, wl = lay._CHUNK, lay._W_LIFT
-    lay._CHUNK, lay._W_LIFT = 1, 0.5  # per-frequency paths, panels 4 x narrower
+    chunk, wl = layered_paths._CHUNK, layered_paths._W_LIFT
+    layered_paths._CHUNK, layered_paths._W_LIFT = 1, 0.5  # per-frequency paths, panels 4 x narrower
     try:
         ref = lay.receptance(f[sub], PROFILE, radius=RADIUS)
     finally:
-        lay._CHUNK, lay._W_LIFT = chunk, wl
+        layered_paths._CHUNK, layered_paths._W_LIFT = chunk, wl
     err = np.max(np.abs(alpha[sub] / ref - 1))
     print("contact receptance, 2000 frequencies 0.5-100 Hz, three layers with damping")
     print(f"  layered      {t_lay:7.3f} s")
