@@ -5,6 +5,10 @@ module                    holds
 ========================  ==================================================================================
 ``soil``                  derived soil properties and the Proctor loss factor, eqs (1)-(9)
 ``halfspace``             the disk on the elastic half-space: receptance and radiated power, eqs (10)-(14)
+                          (re-exports the three below)
+``halfspace_rayleigh``    the Rayleigh function C(zeta) of the half-space and its pole, eq (11)
+``halfspace_receptance``  the receptance of the disk on the half-space, eqs (10)-(13), K_soil of eq (14)
+``halfspace_power``       the power the disk radiates and its split between P, S and Rayleigh waves
 ``layered``               the layered half-space: stiffness matrices, receptance, Green's function
                           (re-exports the four below)
 ``layered_stiffness``     the layered profile, the Kausel-Roesset stiffness matrices, the flexibility F(k)
