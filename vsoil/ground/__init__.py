@@ -25,7 +25,10 @@ module                    holds
 ``lamb``                  Lamb's point load on the half-space, eq (47) with App. C damping, the hybrid
                           Green's function
 ``farfield``              ground vibration away from the vehicle: wayside maps, band spectra, passage fields
-                          (re-exports the Green's functions of ``lamb``, eq 47)
+                          (re-exports the Green's functions of ``lamb``, eq 47, and the three below)
+``wayside_map``           the wayside maps of a passage (rms, peak, PPV) on a receiver grid, the Doppler check
+``band_spectra``          1/3-octave band spectra at receivers, their maxima over a passage, dominant frequency
+``passage_field``         the surface velocity field of a time-domain passage, of one contact or a machine's
 ``coupling``              the ground compliance between contact patches (half-space and layered)
 ``machine_field``         the wayside field of all contacts of a machine, summed coherently
 ``passage_map``           the 2-D wayside map of a real passage: a polyline path with turns, a finite

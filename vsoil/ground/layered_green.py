@@ -28,7 +28,7 @@ import numpy as np
 from scipy import sparse, special
 
 from vsoil.checks import finite, nonnegative, positive, positive_scalar
-from vsoil.ground.farfield import lagrange4_stencil
+from vsoil.ground.passage_field import lagrange4_stencil
 from vsoil.ground.layered_paths import (
     _CHUNK,
     _N_GL,
