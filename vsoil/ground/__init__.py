@@ -31,8 +31,10 @@ module                    holds
 ``passage_field``         the surface velocity field of a time-domain passage, of one contact or a machine's
 ``coupling``              the ground compliance between contact patches (half-space and layered)
 ``machine_field``         the wayside field of all contacts of a machine, summed coherently
-``passage_map``           the 2-D wayside map of a real passage: a polyline path with turns, a finite
-                          passage, a speed profile, buildings with DIN 4150-3 and ISO 2631-2 values
+``passage_path``          the path of a real passage: a polyline with headland turns, the speed profile
+                          along it, the wheels' contact points over time
+``passage_map``           the 2-D wayside map of a real passage along a ``passage_path``, buildings with
+                          DIN 4150-3 and ISO 2631-2 values (re-exports ``passage_path``)
 ``moving_load``           moving loads on the layered half-space: Doppler, quasi-static part, PPV screening
 ========================  ==================================================================================
 
