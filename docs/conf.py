@@ -68,7 +68,8 @@ EXCLUDED = {"vsoil.__main__"}
 #: Layer -> predicate on the dotted module name.
 LAYERS = {
     "physics": lambda name: name.count(".") == 1 and name not in ("vsoil.cli",)
-    and not hasattr(importlib.import_module(name), "__path__"),
+    and not hasattr(importlib.import_module(name), "__path__")
+    or name == "vsoil.assessment" or name.startswith("vsoil.assessment."),
     "ground": lambda name: name.startswith("vsoil.ground."),
     "vehicle": lambda name: name.startswith("vsoil.vehicle."),
     "interaction": lambda name: name.startswith("vsoil.interaction."),

@@ -34,8 +34,8 @@ On top of numpydoc:
 - *one entry per parameter*: numpydoc accepts ``a, b : float``; here every parameter and
   every returned value has its own entry;
 - *units* (physics modules only: those of the rooms ``vsoil.ground``, ``vsoil.vehicle``,
-  ``vsoil.interaction``, ``vsoil.survey`` and the top-level ``vsoil.<name>`` modules other than
-  ``vsoil.cli``): a parameter or returned value whose type is numeric (the type mentions
+  ``vsoil.interaction``, ``vsoil.survey``, of the standards ``vsoil.assessment`` and the top-level
+  ``vsoil.<name>`` modules other than ``vsoil.cli``): a parameter or returned value whose type is numeric (the type mentions
   ``float``, ``complex``, ``ndarray``, ``array``, ``array_like``, ``scalar`` or
   ``number``) must state its unit in square brackets somewhere in its description:
   ``[m]``, ``[Hz]``, ``[N/m]``, ``[-]`` for a dimensionless quantity, or a bracketed
@@ -113,8 +113,8 @@ def _module_names():
 MODULES = _module_names()
 
 
-#: The physics rooms (subpackages of numpy/scipy-only modules, docs/design.md).
-PHYSICS_ROOMS = ("ground", "vehicle", "interaction", "survey")
+#: The physics rooms (subpackages of numpy/scipy-only modules, docs/design.md), and the standards.
+PHYSICS_ROOMS = ("ground", "vehicle", "interaction", "survey", "assessment")
 
 
 def _is_physics(module_name):

@@ -16,6 +16,8 @@ import pytest
 from tests.conftest import ROOT
 
 ROOMS = ("ground", "vehicle", "interaction", "survey")
+#: Packages whose ``__init__`` table must list every module: the rooms and the standards.
+TABLED = ROOMS + ("assessment",)
 PAPER_EQUATIONS = range(1, 48)
 _EQ = re.compile(r"\b[Ee]qs?\.?\s*\(?(\d+)[a-z]?\)?((?:\s*(?:[-–,/]|and)\s*\(?\d+[a-z]?\)?)*)")
 
@@ -50,17 +52,17 @@ def room_table(room):
     return rows
 
 
-TABLES = {room: room_table(room) for room in ROOMS}
+TABLES = {room: room_table(room) for room in TABLED}
 
 
-@pytest.mark.parametrize("room", ROOMS)
+@pytest.mark.parametrize("room", TABLED)
 def test_the_table_lists_every_module_of_the_room(room):
     files = {p.stem for p in (ROOT / "vsoil" / room).glob("*.py") if p.stem != "__init__"}
     assert files and set(TABLES[room]) == files
 
 
 def test_every_paper_equation_has_a_room():
-    named = set().union(*(cited_equations(row) for table in TABLES.values() for row in table.values()))
+    named = set().union(*(cited_equations(row) for room in ROOMS for row in TABLES[room].values()))
     assert set(PAPER_EQUATIONS) - named == set()
 
 
@@ -73,7 +75,7 @@ def test_a_module_cites_the_equations_its_row_names(room, module):
 
 def test_no_physics_module_is_left_flat():
     flat = {p.stem for p in (ROOT / "vsoil").glob("*.py")}
-    assert flat == {"__init__", "__main__", "_aliases", "_docstrings", "assessment", "checks", "cli"}
+    assert flat == {"__init__", "__main__", "_aliases", "_docstrings", "checks", "cli"}
 
 
 def test_the_names_of_before_import_as_the_same_modules():

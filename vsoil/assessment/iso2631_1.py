@@ -1,26 +1,13 @@
-"""Vibration assessment: ISO 2631-1 ride comfort, ISO 2631-2 in buildings and DIN 4150 wayside guideline values.
+"""Whole-body vibration of a seat or body, ISO 2631-1:1997 [1]: W_k, a_w, MTVV, VDV and comfort.
 
-The module turns vsoil results into the numbers that standards judge:
+The vertical (z) axis: the frequency weighting W_k as the analog filter of Annex A
+(parameters as tabulated in ISO 8041 [3]), its digital implementation by the bilinear
+transform (the approach of Rimell & Mansfield [2]), the weighted r.m.s. a_w, running
+r.m.s. / MTVV, crest factor, VDV, a_w from a one-sided acceleration PSD, the limits of the
+basic method, and the comfort scale of Annex C. :mod:`vsoil.assessment` re-exports every name.
 
-- whole-body vibration of the sprung mass, vertical (z) axis, ISO 2631-1:1997 [1]:
-  the frequency weighting W_k as the analog filter of Annex A (parameters as
-  tabulated in ISO 8041 [5]), its digital implementation by the bilinear
-  transform (the approach of Rimell & Mansfield [4]), the weighted r.m.s. a_w, running r.m.s. / MTVV, crest factor,
-  VDV, a_w from a one-sided acceleration PSD, and the comfort scale of Annex C;
-- building damage from short-term vibration, DIN 4150-3 [2], Table 1 foundation
-  guideline values v_i [mm/s] against the dominant frequency;
-- vibration in buildings, ISO 2631-2:2003 [6]: the W_m weighting (1-80 Hz);
-- perception of people in buildings, DIN 4150-2 [3]: the KB weighting of the
-  velocity, KB_F(t), KB_Fmax, KB_FTm / KB_FTr, and the Table 1 guide values
-  A_u, A_o, A_r.
-
-The building criteria are for building foundations (DIN 4150-3) and for floors
-inside buildings (DIN 4150-2). vsoil predicts *free-field* ground vibration; a
-comparison of that with these values is a screening indicator only, see
-``docs/assessment.md``.
-
-Units: accelerations [m/s^2], velocities for DIN 4150 [mm/s], frequencies [Hz],
-times [s], sampling rates [Hz]. Pure numpy/scipy.
+Units: accelerations [m/s^2], frequencies [Hz], times [s], sampling rates [Hz]. Pure
+numpy/scipy.
 
 References
 ----------
@@ -28,25 +15,17 @@ References
    exposure to whole-body vibration - Part 1: General requirements
    (Annex A: weighting filters; Table 3: W_k at 1/3-octave frequencies;
    Annex C: comfort reactions).
-.. [2] DIN 4150-3:2016-12 (and 1999-02), Erschuetterungen im Bauwesen - Teil 3:
-   Einwirkungen auf bauliche Anlagen (Table 1, short-term vibration).
-.. [3] DIN 4150-2:1999-06, Erschuetterungen im Bauwesen - Teil 2: Einwirkungen
-   auf Menschen in Gebaeuden (KB weighting, Table 1 guide values).
-.. [4] A. N. Rimell, N. J. Mansfield, "Design of digital filters for frequency
+.. [2] A. N. Rimell, N. J. Mansfield, "Design of digital filters for frequency
    weightings required for risk assessments of workers exposed to vibration",
    Industrial Health 45 (2007) 512-519.
-.. [5] ISO 8041:2005, Human response to vibration - Measuring instrumentation
+.. [3] ISO 8041:2005, Human response to vibration - Measuring instrumentation
    (table of weighting-filter parameters, reproduced in the Larson Davis
    HVM200 reference manual, Table 3.1; W_m: f1 = 10^-0.1 Hz, f2 = 100 Hz,
    f3 = f4 = 1/(0.028 x 2 pi) Hz, Q4 = 0.5, no upward step, K = 1).
-.. [6] ISO 2631-2:2003, Mechanical vibration and shock - Evaluation of human exposure to
-   whole-body vibration - Part 2: Vibration in buildings (1 Hz to 80 Hz) (Annex A: the
-   frequency weighting W_m).
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -65,11 +44,8 @@ fs : float
 
 TWO_PI = 2.0 * np.pi
 
-# --------------------------------------------------------------------------
-# ISO 2631-1 W_k
-# --------------------------------------------------------------------------
 
-#: Parameters of the W_k weighting filter, ISO 2631-1 Annex A [1] / ISO 8041 [5].
+#: Parameters of the W_k weighting filter, ISO 2631-1 Annex A [1] / ISO 8041 [3].
 #: Band limiting: 2nd-order Butterworth high pass f1 and low pass f2 (Q1 = Q2 =
 #: 1/sqrt(2)); acceleration-velocity transition f3, f4, Q4; upward step f5, Q5,
 #: f6, Q6; gain K.  Note f6 = 3.35 Hz (not 2.37 Hz): f5 != f6 is what makes the
@@ -135,7 +111,7 @@ def wk_weighting(frequency):
     r"""Compute the complex frequency response of the ISO 2631-1 W_k weighting.
 
     H(s) = H_h H_l H_t H_s evaluated at s = j 2 pi f with the parameters
-    :data:`WK_PARAMETERS` ([1] Annex A, [5]):
+    :data:`WK_PARAMETERS` ([1] Annex A, [3]):
 
     .. math::
         H_h = \frac{s^2}{s^2 + \omega_1 s/Q_1 + \omega_1^2},\;
@@ -164,7 +140,7 @@ def wk_weighting(frequency):
 def wk_sos(fs):
     """Design the digital W_k filter by the bilinear transform, as second-order sections.
 
-    Each analog section is mapped with the bilinear transform (as in [4])
+    Each analog section is mapped with the bilinear transform (as in [2])
     after pre-warping its own characteristic frequencies f_i to
     f_i' = fs/pi tan(pi f_i / fs) (this module's choice). Measured magnitude
     error: 0.09 % at 16 Hz and 5.7 % at 80 Hz for fs = 500 Hz; 0.02 % and
@@ -544,398 +520,6 @@ def ride_assessment(acceleration, fs, method="iir", discard=0.0, tau=1.0):
     vr = v / (a_w * duration**0.25)
     ok = cf <= CREST_FACTOR_LIMIT and mr < MTVV_RATIO_LIMIT and vr < VDV_RATIO_LIMIT
     return RideAssessment(a_w, m, v, cf, duration, mr, vr, comfort_reaction(a_w), bool(ok))
-
-
-# --------------------------------------------------------------------------
-# DIN 4150-3: building damage, short-term vibration, foundation
-# --------------------------------------------------------------------------
-
-#: DIN 4150-3 Table 1, foundation, short-term vibration: guideline v_i [mm/s]
-#: at the corner frequencies 1, 10, 50, 100 Hz, linear in between (Bild 1).
-#: Line 1 commercial/industrial, line 2 dwellings, line 3 sensitive/listed.
-DIN4150_3_CORNER_FREQUENCIES = (1.0, 10.0, 50.0, 100.0)
-DIN4150_3_FOUNDATION = {
-    1: (20.0, 20.0, 40.0, 50.0),
-    2: (5.0, 5.0, 15.0, 20.0),
-    3: (3.0, 3.0, 8.0, 10.0),
-}
-#: DIN 4150-3 Table 1, last column: plane of the topmost floor, horizontal, all
-#: frequencies [mm/s] (not used by :func:`din4150_3_guideline`).
-DIN4150_3_TOP_FLOOR = {1: 40.0, 2: 15.0, 3: 8.0}
-
-#: ISO 2631-2:2003 W_m weighting (combined axes, buildings) with the ISO 8041:2005
-#: parameters [5]: band limits f1, Q1, f2, Q2 [Hz, -] and the acceleration-velocity
-#: transition f3, f4, Q4 [Hz, -]; no upward step; gain K [-].
-WM_PARAMETERS = {
-    "f1": 10.0 ** -0.1, "Q1": 1.0 / math.sqrt(2.0),
-    "f2": 100.0, "Q2": 1.0 / math.sqrt(2.0),
-    "f3": 1.0 / (0.028 * 2.0 * math.pi), "f4": 1.0 / (0.028 * 2.0 * math.pi), "Q4": 0.5,
-    "K": 1.0,
-}
-
-
-def wm_weighting(frequency):
-    r"""Compute the complex frequency response of the ISO 2631-2 W_m weighting (buildings).
-
-    ISO 2631-2:2003 Annex A [6] with the ISO 8041 parameters [5] (:data:`WM_PARAMETERS`):
-    the band-limiting high and low passes and the acceleration-velocity transition,
-
-    .. math::
-        H = \frac{s^2}{s^2 + \omega_1 s/Q_1 + \omega_1^2}\,
-        \frac{\omega_2^2}{s^2 + \omega_2 s/Q_2 + \omega_2^2}\,
-        \frac{1 + s/\omega_3}{1 + s/(Q_4\omega_4) + s^2/\omega_4^2},\qquad s = 2\pi i f .
-
-    With f3 = f4 and Q4 = 1/2 the transition is 1/(1 + s/omega_4): W_m weights acceleration
-    flat below 5.68 Hz and like velocity above (|W_m| -> f4/f).
-
-    Parameters
-    ----------
-    frequency : array_like
-        Frequency, >= 0 [Hz].
-
-    Returns
-    -------
-    numpy.ndarray
-        W_m(f), complex; ``abs()`` gives the weighting factor [-].
-    """
-    f = _frequency(frequency)
-    p = WM_PARAMETERS
-    s = 2j * np.pi * f
-    w1, w2, w3, w4 = (2.0 * np.pi * p[k] for k in ("f1", "f2", "f3", "f4"))
-    high = s**2 / (s**2 + w1 / p["Q1"] * s + w1**2)
-    low = w2**2 / (s**2 + w2 / p["Q2"] * s + w2**2)
-    transition = (1.0 + s / w3) / (1.0 + s / (p["Q4"] * w4) + (s / w4) ** 2)
-    return p["K"] * high * low * transition
-
-
-_BUILDING_CLASS_ALIASES = {
-    "1": 1, "commercial": 1, "industrial": 1,
-    "2": 2, "residential": 2, "dwelling": 2, "dwellings": 2,
-    "3": 3, "sensitive": 3, "listed": 3,
-}
-
-
-def _building_class(building_class):
-    key = str(building_class).strip().lower()
-    if isinstance(building_class, bool) or key not in _BUILDING_CLASS_ALIASES:
-        raise ValueError(
-            f"unknown building_class {building_class!r}; use 1/'commercial', "
-            "2/'residential' or 3/'sensitive'"
-        )
-    return _BUILDING_CLASS_ALIASES[key]
-
-
-def din4150_3_guideline(frequency, building_class):
-    """Return the DIN 4150-3 Table 1 foundation guideline value v_i.
-
-    Short-term vibration, any direction at the foundation, as a function of the
-    dominant frequency: constant from 1 to 10 Hz, linear from 10 to 50 Hz and
-    from 50 to 100 Hz (Bild 1 of [2]); above 100 Hz the 100 Hz value is used
-    (Table 1 footnote: "at least" the 100 Hz values).
-
-    Parameters
-    ----------
-    frequency : array_like
-        Dominant frequency, >= 1 Hz (the table starts at 1 Hz) [Hz].
-    building_class : int or str
-        1 / "commercial" (industrial), 2 / "residential" (dwellings),
-        3 / "sensitive" (listed, vibration-sensitive).
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Guideline peak particle velocity [mm/s].
-    """
-    cls = _building_class(building_class)
-    f = _frequency(frequency)
-    if np.any(f < 1.0):
-        raise ValueError(f"DIN 4150-3 Table 1 starts at 1 Hz, got frequency {frequency!r}")
-    v = np.interp(f, DIN4150_3_CORNER_FREQUENCIES, DIN4150_3_FOUNDATION[cls])
-    return float(v) if v.ndim == 0 else v
-
-
-@dataclass(frozen=True)
-class Din4150_3Check:
-    """Result of :func:`din4150_3_check`.
-
-    Parameters
-    ----------
-    ppv : float
-        Peak particle velocity :term:`PPV` [mm/s].
-    frequency : float
-        Dominant frequency [Hz].
-    building_class : int
-        1, 2 or 3.
-    guideline : float
-        DIN 4150-3 Table 1 value [mm/s].
-    ratio : float
-        Ratio ppv / guideline [-].
-    complies : bool
-        Whether ppv <= guideline.
-    """
-
-    ppv: float              #: peak particle velocity [mm/s]
-    frequency: float        #: dominant frequency [Hz]
-    building_class: int     #: 1, 2 or 3
-    guideline: float        #: DIN 4150-3 Table 1 value [mm/s]
-    ratio: float            #: ppv / guideline [-]
-    complies: bool          #: ppv <= guideline
-
-
-def din4150_3_check(ppv, dominant_frequency, building_class):
-    """Compare a peak particle velocity with DIN 4150-3 Table 1 (foundation).
-
-    Parameters
-    ----------
-    ppv : float
-        Maximum of the three velocity components' peaks, v_i, >= 0 [mm/s].
-    dominant_frequency : float
-        Dominant frequency of that component, >= 1 [Hz].
-    building_class : int or str
-        See :func:`din4150_3_guideline`.
-
-    Returns
-    -------
-    Din4150_3Check
-        Guideline value, ratio and verdict.
-    """
-    v = float(ppv)
-    if not np.isfinite(v) or v < 0:
-        raise ValueError(f"ppv must be finite and non-negative [mm/s], got {ppv!r}")
-    cls = _building_class(building_class)
-    g = din4150_3_guideline(float(dominant_frequency), cls)
-    return Din4150_3Check(v, float(dominant_frequency), cls, g, v / g, bool(v <= g))
-
-
-# --------------------------------------------------------------------------
-# DIN 4150-2: people in buildings
-# --------------------------------------------------------------------------
-
-#: Corner frequency of the KB weighting (first-order high pass on velocity) [Hz].
-KB_CORNER_FREQUENCY = 5.6
-#: Exponential time constant of KB_F(t) (time weighting "F") [s].
-KB_TIME_CONSTANT = 0.125
-#: Takt (clock interval) of KB_FTm [s] and the assessment periods T_r [s].
-KB_TAKT = 30.0
-DIN4150_2_ASSESSMENT_PERIOD = {"day": 16.0 * 3600.0, "night": 8.0 * 3600.0}
-#: KB_FTi at or below this value count as zero in KB_FTm [-].
-KB_FTM_THRESHOLD = 0.1
-
-#: DIN 4150-2 Table 1 guide values (A_u, A_o, A_r) [-] by area and time of day.
-DIN4150_2_TABLE1 = {
-    "industrial": {"day": (0.4, 6.0, 0.2), "night": (0.3, 0.6, 0.15)},
-    "commercial": {"day": (0.3, 6.0, 0.15), "night": (0.2, 0.4, 0.1)},
-    "mixed": {"day": (0.2, 5.0, 0.1), "night": (0.15, 0.3, 0.07)},
-    "residential": {"day": (0.15, 3.0, 0.07), "night": (0.1, 0.2, 0.05)},
-    "sensitive": {"day": (0.1, 3.0, 0.05), "night": (0.1, 0.15, 0.05)},
-}
-
-
-def kb_weighting(frequency):
-    """Compute the complex response of the KB weighting of DIN 4150-2 / DIN 45669-1.
-
-    H(s) = s / (s + 2 pi f0), f0 = 5.6 Hz, so |H| = 1 / sqrt(1 + (f0/f)^2).
-    Applied to the vibration *velocity*.
-
-    Parameters
-    ----------
-    frequency : array_like
-        Frequency, >= 0 [Hz].
-
-    Returns
-    -------
-    numpy.ndarray
-        H(j 2 pi f), complex [-].
-    """
-    f = _frequency(frequency)
-    s = 1j * TWO_PI * f
-    return s / (s + TWO_PI * KB_CORNER_FREQUENCY)
-
-
-def kb_f(velocity, fs):
-    r"""Compute KB_F(t), the KB-weighted velocity with exponential r.m.s. time weighting.
-
-    .. math:: KB_F(t) = \left[\frac{1}{\tau}\int_0^t e^{-(t-\xi)/\tau} KB^2(\xi)\,d\xi\right]^{1/2},
-              \quad \tau = 0.125\ \mathrm{s}
-
-    The KB high pass is applied by the bilinear transform with the corner
-    pre-warped; the exponential average is the exact discrete one-pole
-    recursion of the integral (start from rest).
-
-    Parameters
-    ----------
-    velocity : array_like
-        Unweighted velocity v(t), 1-D [mm/s].
-    fs : float
-        Sampling rate, > 2 x 5.6 Hz (in practice >= 200 Hz for the 1-80 Hz
-        range of DIN 4150-2) [Hz].
-
-    Returns
-    -------
-    numpy.ndarray
-        KB_F(t); DIN 4150-2 uses the number without unit [mm/s].
-    """
-    v = series("velocity", velocity)
-    fs = positive_scalar("sampling rate fs", fs)
-    if fs <= 2.0 * KB_CORNER_FREQUENCY:
-        raise ValueError(f"fs must exceed {2 * KB_CORNER_FREQUENCY:g} Hz, got {fs:g}")
-    from scipy import signal
-
-    w0 = TWO_PI * fs / np.pi * np.tan(np.pi * KB_CORNER_FREQUENCY / fs)
-    b, a = signal.bilinear([1.0, 0.0], [1.0, w0], fs=fs)
-    kb = signal.lfilter(b, a, v)
-    alpha = np.exp(-1.0 / (KB_TIME_CONSTANT * fs))
-    # y[n] = alpha y[n-1] + (1 - alpha) kb^2[n]: unit DC gain, i.e. the
-    # normalised 1/tau integral above sampled exactly for piecewise-constant kb^2
-    ms = signal.lfilter([1.0 - alpha], [1.0, -alpha], kb**2)
-    return np.sqrt(np.maximum(ms, 0.0))
-
-
-def kb_fmax(velocity, fs):
-    """Compute the maximum weighted vibration severity KB_Fmax = max KB_F(t).
-
-    Parameters
-    ----------
-    velocity : array_like
-        Unweighted velocity v(t) [mm/s].
-    fs : float
-        Sampling rate [Hz].
-
-    Returns
-    -------
-    float
-        KB_Fmax, the number of mm/s without unit [-].
-    """
-    return float(np.max(kb_f(velocity, fs)))
-
-
-def kb_ftm(kb_f_history, fs, takt=KB_TAKT):
-    """Compute the takt-maximal effective value KB_FTm, DIN 4150-2 eq (3).
-
-    KB_FTm = sqrt(mean(KB_FTi^2)) over the N complete 30 s takts of the
-    record, with KB_FTi the maximum of KB_F(t) in takt i and KB_FTi <= 0.1
-    set to zero.
-
-    Parameters
-    ----------
-    kb_f_history : array_like
-        KB_F(t) from :func:`kb_f` [-].
-    fs : float
-        Sampling rate [Hz].
-    takt : float, optional
-        Takt length (30 s in DIN 4150-2) [s].
-
-    Returns
-    -------
-    float
-        KB_FTm [-].
-    """
-    x = series("kb_f_history", kb_f_history)
-    fs = positive_scalar("sampling rate fs", fs)
-    m = int(round(float(takt) * fs))
-    if m < 1 or m > x.size:
-        raise ValueError(f"record must contain at least one full takt of {takt!r} s")
-    n = x.size // m
-    maxima = x[: n * m].reshape(n, m).max(axis=1)
-    maxima = np.where(maxima <= KB_FTM_THRESHOLD, 0.0, maxima)
-    return float(np.sqrt(np.mean(maxima**2)))
-
-
-def kb_ftr(kb_ftm_value, exposure_time, time_of_day="day"):
-    """Compute the assessment vibration severity KB_FTr = KB_FTm sqrt(T_e / T_r), eq (4a).
-
-    Without the rest-time surcharge of eq (5).
-
-    Parameters
-    ----------
-    kb_ftm_value : float
-        KB_FTm [-].
-    exposure_time : float
-        Exposure time T_e within the assessment period [s].
-    time_of_day : {"day", "night"}, optional
-        T_r = 16 h by day, 8 h by night.
-
-    Returns
-    -------
-    float
-        KB_FTr [-].
-    """
-    if time_of_day not in DIN4150_2_ASSESSMENT_PERIOD:
-        raise ValueError(f"time_of_day must be 'day' or 'night', got {time_of_day!r}")
-    tr = DIN4150_2_ASSESSMENT_PERIOD[time_of_day]
-    k, te = float(kb_ftm_value), float(exposure_time)
-    if not (np.isfinite(k) and k >= 0):
-        raise ValueError(f"kb_ftm must be finite and non-negative, got {kb_ftm_value!r}")
-    if not (np.isfinite(te) and 0 <= te <= tr):
-        raise ValueError(f"exposure_time must lie in [0, {tr:g}] s, got {exposure_time!r}")
-    return k * np.sqrt(te / tr)
-
-
-def din4150_2_guide_values(area="residential", time_of_day="day"):
-    """Return the DIN 4150-2 Table 1 guide values (A_u, A_o, A_r).
-
-    Parameters
-    ----------
-    area : {"industrial", "commercial", "mixed", "residential", "sensitive"}, optional
-        Rows 1-5 of Table 1 (industrial areas; commercial areas; core/village/
-        mixed areas; general and pure residential areas; special areas such as
-        hospitals).
-    time_of_day : {"day", "night"}, optional
-        Day 06-22 h, night 22-06 h.
-
-    Returns
-    -------
-    tuple of float
-        ``(A_u, A_o, A_r)`` [-].
-    """
-    if area not in DIN4150_2_TABLE1:
-        raise ValueError(f"unknown area {area!r}; use one of {sorted(DIN4150_2_TABLE1)}")
-    if time_of_day not in ("day", "night"):
-        raise ValueError(f"time_of_day must be 'day' or 'night', got {time_of_day!r}")
-    return DIN4150_2_TABLE1[area][time_of_day]
-
-
-def din4150_2_check(kb_fmax_value, area="residential", time_of_day="day", kb_ftr_value=None):
-    """Judge KB_Fmax (and KB_FTr) against DIN 4150-2 Table 1, procedure of 6.2.
-
-    KB_Fmax <= A_u: met. KB_Fmax > A_o: not met. In between the requirement is
-    met if KB_FTr <= A_r; without ``kb_ftr_value`` the verdict is ``None``
-    (undetermined). Source-specific rules of 6.5 (rare events, railways,
-    construction sites) and the 15 % measurement allowance are not applied.
-
-    Parameters
-    ----------
-    kb_fmax_value : float
-        KB_Fmax [-].
-    area : {"industrial", "commercial", "mixed", "residential", "sensitive"}, optional
-        Row of Table 1, see :func:`din4150_2_guide_values`.
-    time_of_day : {"day", "night"}, optional
-        Assessment period.
-    kb_ftr_value : float, optional
-        KB_FTr [-]; needed when A_u < KB_Fmax <= A_o.
-
-    Returns
-    -------
-    dict
-        ``{"A_u", "A_o", "A_r", "kb_fmax", "kb_ftr", "complies", "criterion"}``.
-    """
-    a_u, a_o, a_r = din4150_2_guide_values(area, time_of_day)
-    k = float(kb_fmax_value)
-    if not (np.isfinite(k) and k >= 0):
-        raise ValueError(f"kb_fmax must be finite and non-negative, got {kb_fmax_value!r}")
-    out = {"A_u": a_u, "A_o": a_o, "A_r": a_r, "kb_fmax": k, "kb_ftr": kb_ftr_value}
-    if k <= a_u:
-        out.update(complies=True, criterion="A_u")
-    elif k > a_o:
-        out.update(complies=False, criterion="A_o")
-    elif kb_ftr_value is None:
-        out.update(complies=None, criterion="A_r (KB_FTr needed)")
-    else:
-        r = float(kb_ftr_value)
-        if not (np.isfinite(r) and r >= 0):
-            raise ValueError(f"kb_ftr must be finite and non-negative, got {kb_ftr_value!r}")
-        out.update(complies=bool(r <= a_r), criterion="A_r")
-    return out
 
 
 # The docstrings' {key} lines are shared entries (vsoil._docstrings), filled in here.
