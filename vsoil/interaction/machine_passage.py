@@ -172,6 +172,7 @@ class _MachineSystem:
         nw = len(self.wheels)
         self.nw = nw
         sizes = [s.n - 2 for s in self.wheels]
+        self.sizes = sizes
         self.offsets = 2 * nb + np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(int)
         n = 2 * nb + int(sum(sizes))
         self.n = n
@@ -204,12 +205,27 @@ class _MachineSystem:
         """(H_z [K, n, nw], H_F [K, nw, nw]) per unit input at omega [rad/s] (periodic steady state)."""
         # (i omega I - A) H_z = B solved directly, in blocks of frequencies (the eigenvectors of
         # A are ill-conditioned for a symmetric machine: cond ~ 1e10 with roll)
+        # The wheels couple only through the body: with P = i omega I - A split into body (b) and
+        # wheel (w) rows, P_ww is block diagonal, so each wheel's block is solved on its own and the
+        # body from the Schur complement S = P_bb - P_bw P_ww^-1 P_wb (B has no body rows):
+        #   S z_b = -P_bw P_ww^-1 B,   z_w = P_ww^-1 (B_w - P_wb z_b)
+        # (exact block elimination; ~ n_w m^3 instead of (n_w m)^3 per frequency)
         s = 1j * np.asarray(omega, float)
-        Hz = np.empty((s.size, self.n, self.nw), complex)
-        eye = np.eye(self.n)
+        nb2, nw, A = 2 * self.nb, self.nw, self.A
+        Hz = np.empty((s.size, self.n, nw), complex)
+        A_bb, A_bw = A[:nb2, :nb2], A[:nb2, nb2:]
         for k in range(0, s.size, 256):
             blk = s[k:k + 256]
-            Hz[k:k + 256] = np.linalg.solve(blk[:, None, None] * eye[None] - self.A[None], self.B[None] + 0j)
+            Y = np.empty((blk.size, self.n - nb2, nw + nb2), complex)  # P_ww^-1 [B_w, -P_wb]
+            for o, m in zip(self.offsets, self.sizes):
+                loc, row = slice(o, o + m), slice(o - nb2, o - nb2 + m)
+                rhs = np.concatenate([self.B[loc], A[loc, :nb2]], axis=1) + 0j
+                Y[:, row] = np.linalg.solve(blk[:, None, None] * np.eye(m)[None] - A[loc, loc][None],
+                                            np.broadcast_to(rhs, (blk.size,) + rhs.shape))
+            S = blk[:, None, None] * np.eye(nb2)[None] - A_bb[None] - A_bw[None] @ Y[:, :, nw:]
+            z_b = np.linalg.solve(S, A_bw[None] @ Y[:, :, :nw])
+            Hz[k:k + 256, :nb2] = z_b
+            Hz[k:k + 256, nb2:] = Y[:, :, :nw] + Y[:, :, nw:] @ z_b
         HF = np.einsum("wi,kij->kwj", self.CF, Hz) + np.diag(self.DF)[None]
         return Hz, HF
 

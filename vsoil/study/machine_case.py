@@ -217,6 +217,42 @@ def check_layered_speed(case, fail):
              f"Mach {MACH_REFUSE}")
 
 
+def check_profiles_speed(case, profiles):
+    """Refuse a machine's speed from :data:`vsoil.study.validation_base.MACH_REFUSE` of the slowest c_R of profiles.
+
+    The check of :func:`check_layered_speed` for profiles known only at a job's start
+    (those drawn from a survey's ensemble, :func:`vsoil.study.layered.case_profiles`): the
+    slowest layer's Rayleigh speed over every profile drawn.
+
+    Parameters
+    ----------
+    case : mapping
+        Validated case with ``speed`` [m/s].
+    profiles : sequence of vsoil.ground.layered.LayeredHalfSpace
+        The elastic profiles the machine is to run on.
+
+    Raises
+    ------
+    ValueError
+        Naming the speed, its Mach number, the profile and layer of the slowest c_R and their speeds.
+    """
+    slowest = None
+    for k, prof in enumerate(profiles):
+        for j, (c_p, c_s) in enumerate(zip(prof.c_p, prof.c_s)):
+            c_r = _rayleigh_speed(float(c_p), float(c_s))
+            if slowest is None or c_r < slowest[0]:
+                slowest = (c_r, k, j, float(c_p), float(c_s))
+    if slowest is None:
+        return
+    c_r, k, j, c_p, c_s = slowest
+    mach = float(case["speed"]) / c_r
+    if mach >= MACH_REFUSE:
+        raise ValueError(f"speed: {case['speed']} m/s is Mach {mach:.2f} of the slowest layer's Rayleigh speed over "
+                         f"the {len(profiles)} profiles drawn (profile {k}, layer {j}: c_P {c_p:.4g} m/s, c_S "
+                         f"{c_s:.4g} m/s, c_R {c_r:.4g} m/s): the moving-load field is singular at the wave speed and "
+                         f"its quasi-static model is refused from Mach {MACH_REFUSE}")
+
+
 def check_layered_passage_record(case, fail):
     """Refuse a passage on ``soil.layers`` too short for the moving-load field of its recording grid.
 

@@ -16,6 +16,7 @@ closure of every wheel's own radius (eq 1).
 from __future__ import annotations
 
 import dataclasses
+import time
 
 import numpy as np
 
@@ -28,12 +29,13 @@ from vsoil.ground.rational import fit_layered
 from vsoil.interaction.machine_passage import simulate_machine_passage, track_of
 from vsoil.vehicle.roughness import roughness_realization
 from .config import validate_case
-from .layered import profile_from_layers, wave_profile
-from .machine_case import machine_from_case, wheel_names
+from .layered import profile_band, profile_from_layers, wave_profile
+from .machine_case import check_profiles_speed, machine_from_case, wheel_names
 from .progress import progress_logger
 from .stages import characterize_case
 
-__all__ = ["machine_passage_field", "machine_passage_inputs", "run_machine_passage", "rut_after_machine"]
+__all__ = ["MachineRutBands", "machine_passage_field", "machine_passage_inputs", "machine_rut_bands",
+           "run_machine_passage", "rut_after_machine"]
 
 _DOCS = library("""
 .. length_seed
@@ -41,6 +43,12 @@ length : float, optional
     Path length [m]; default ``passage.length``.
 seed : int, optional
     Roughness seed; default ``passage.seed``.
+.. ground_profile
+ground_profile : vsoil.ground.layered.LayeredHalfSpace, optional
+    Elastic layered profile to run the passage on instead of the case's ground (e.g. one
+    drawn from a survey's ensemble, :func:`vsoil.study.layered.case_profiles`): every
+    contact fitted to its layered receptance (:func:`vsoil.ground.rational.fit_layered`);
+    default ``soil.layers``, or the half-space of the case's c_p, c_s without them.
 """)
 
 
@@ -86,7 +94,7 @@ def _wheel_closures(case, machine):
             for r in machine.radii()]
 
 
-def machine_passage_inputs(case, *, length=None, seed=None):
+def machine_passage_inputs(case, *, length=None, seed=None, ground_profile=None):
     """The keyword arguments of :func:`vsoil.interaction.machine_passage.simulate_machine_passage` for a case.
 
     Parameters
@@ -95,6 +103,7 @@ def machine_passage_inputs(case, *, length=None, seed=None):
         A machine case with a ``passage`` block (validated here,
         :class:`vsoil.study.config.ConfigError` on bad input).
     {length_seed}
+    {ground_profile}
 
     Returns
     -------
@@ -120,13 +129,16 @@ def machine_passage_inputs(case, *, length=None, seed=None):
     hard = p["static_load"] == "hardening"
     closures = _wheel_closures(case, machine)
     soil = characterize_case(case)
-    layers = _layered_ground(case, soil)
+    layers = _layered_ground(case, soil) if ground_profile is None else ground_profile
     fits = None
     if layers is not None:
         # the contact of every wheel fitted to the layered receptance of its own patch radius
         # (vsoil.ground.rational.fit_layered: order by fit error, passive), one fit per radius
         cache = {}
-        fits = [cache.setdefault(float(r), fit_layered(layers, radius=float(r))) for r in machine.radii()]
+        for r in machine.radii():
+            if float(r) not in cache:
+                cache[float(r)] = fit_layered(layers, radius=float(r))
+        fits = [cache[float(r)] for r in machine.radii()]
     return dict(profile=profile, second_profile=second, machine=machine, soil=soil, fits=fits,
                 speed=float(case["speed"]), wheel_loads=np.asarray(loads, float),
                 input_gain=_input_gain(case, machine, profile), rheology=rheo, nonlinear=rheo is not None,
@@ -135,7 +147,7 @@ def machine_passage_inputs(case, *, length=None, seed=None):
                 compactability=closures if hard else None, steps_per_patch=p.get("steps_per_patch"))
 
 
-def run_machine_passage(case, *, length=None, seed=None, progress=True):
+def run_machine_passage(case, *, length=None, seed=None, progress=True, ground_profile=None):
     """The time-domain machine passage of a case (its ``machine`` and ``passage`` blocks).
 
     Non-linear with the Keedwell rut when the case has ``rheology`` (linear otherwise):
@@ -149,6 +161,7 @@ def run_machine_passage(case, *, length=None, seed=None, progress=True):
     {length_seed}
     progress : bool, optional
         Log the integration's progress (:func:`vsoil.study.progress.progress_logger`).
+    {ground_profile}
 
     Returns
     -------
@@ -156,7 +169,7 @@ def run_machine_passage(case, *, length=None, seed=None, progress=True):
         The passage; ``info["wheel_names"]`` holds the wheel names of the case.
     """
     case = _validated(case)
-    kw = machine_passage_inputs(case, length=length, seed=seed)
+    kw = machine_passage_inputs(case, length=length, seed=seed, ground_profile=ground_profile)
     result = simulate_machine_passage(kw.pop("profile"), **kw,
                                       progress=progress_logger("machine passage") if progress else None)
     result.info["wheel_names"] = wheel_names(case)
@@ -272,6 +285,127 @@ def rut_after_machine(case, *, length=None, seed=None):
                 mean_per_track=[float(v) for v in res.rut.mean(axis=1)],
                 max_per_track=[float(v) for v in res.rut.max(axis=1)],
                 mean_after_first_axle=float(res.rut_after_wheel[front].mean()), result=res)
+
+
+@dataclasses.dataclass(frozen=True)
+class MachineRutBands:
+    """The time-domain machine passage on each profile of a survey's ensemble: the rut and its bands.
+
+    Parameters
+    ----------
+    profiles : list
+        The elastic :class:`vsoil.ground.layered.LayeredHalfSpace` profiles.
+    path_x : numpy.ndarray
+        Path grid [m].
+    rut : numpy.ndarray
+        Settlement (rut depth) of each track after the whole machine, positive down,
+        (profile, track, path_x) [m].
+    rut_after_wheel_mean : numpy.ndarray
+        Mean settlement of each wheel's track just after the wheel, (profile, wheel) [m].
+    a_w : numpy.ndarray
+        ISO 2631-1 a_w at the driver's seat per profile [m/s^2].
+    wall_time : numpy.ndarray
+        Wall time of each profile's passage, the contact fits included [s].
+    source : str
+        Where the profiles come from.
+    percentiles : tuple of float, optional
+        Percentiles of the bands [%].
+    """
+
+    profiles: list
+    path_x: np.ndarray
+    rut: np.ndarray
+    rut_after_wheel_mean: np.ndarray
+    a_w: np.ndarray
+    wall_time: np.ndarray
+    source: str
+    percentiles: tuple = (5.0, 50.0, 95.0)
+
+    @property
+    def rut_mean(self):
+        """Mean rut depth per profile and track, (profile, track) [m]."""
+        return self.rut.mean(axis=2)
+
+    @property
+    def rut_max(self):
+        """Largest rut depth per profile and track, (profile, track) [m]."""
+        return self.rut.max(axis=2)
+
+    def band(self, values):
+        """Return the percentiles of per-profile values over the profiles (first axis).
+
+        Parameters
+        ----------
+        values : numpy.ndarray
+            Values with the profiles on the first axis [any unit].
+
+        Returns
+        -------
+        numpy.ndarray
+            Percentiles ``percentiles`` on the first axis [unit of ``values``].
+        """
+        return profile_band(values, self.percentiles)
+
+
+def machine_rut_bands(case, profiles, *, progress=None, source="the survey's profile ensemble"):
+    """Run the time-domain machine passage of a case on each layered profile: the rut per track.
+
+    Per profile :func:`run_machine_passage` with ``ground_profile=`` that profile (every
+    contact fitted to the profile's layered receptance, :func:`vsoil.ground.rational.fit_layered`),
+    on the case's roughness realization (``passage.seed``, the same on every profile), so the
+    band is the spread the survey leaves in the ground alone. Before any passage the speed
+    is checked against the slowest layer's c_R of the profiles
+    (:func:`vsoil.study.machine_case.check_profiles_speed`).
+
+    Parameters
+    ----------
+    case : mapping
+        A machine case with a ``passage`` block (validated here).
+    profiles : sequence of vsoil.ground.layered.LayeredHalfSpace
+        The elastic profiles (e.g. :func:`vsoil.study.layered.case_profiles` of the survey,
+        the draw the machine stage's bands use).
+    progress : callable, optional
+        Called with a short text before and after each profile's passage.
+    source : str, optional
+        Where the profiles come from, recorded in the result.
+
+    Returns
+    -------
+    MachineRutBands
+        Per-profile ruts (bands by :meth:`MachineRutBands.band`).
+
+    Raises
+    ------
+    ValueError
+        Without a profile, or with a speed refused on the profiles.
+    """
+    case = _validated(case)
+    profiles = list(profiles)
+    if not profiles:
+        raise ValueError("machine_rut_bands needs at least one profile")
+    check_profiles_speed(case, profiles)
+    say = progress or (lambda text: None)
+    ruts, after, a_w, wall = [], [], [], []
+    path_x = None
+    for k, prof in enumerate(profiles):
+        say(f"rut band: machine passage on profile {k + 1} of {len(profiles)} (c_S "
+            f"{', '.join(f'{c:.0f}' for c in prof.c_s)} m/s)")
+        t0 = time.perf_counter()
+        res = run_machine_passage(case, progress=False, ground_profile=prof)
+        wall.append(time.perf_counter() - t0)
+        ruts.append(np.asarray(res.rut, float))
+        after.append(np.asarray(res.rut_after_wheel, float).mean(axis=1))
+        a_w.append(float(res.a_w))
+        path_x = np.asarray(res.path_x, float)
+        say(f"rut band: profile {k + 1} of {len(profiles)} in {wall[-1]:.1f} s: rut after the machine "
+            f"{', '.join(f'{1e3 * v:.3g}' for v in ruts[-1].mean(axis=1))} mm (mean per track), max "
+            f"{', '.join(f'{1e3 * v:.3g}' for v in ruts[-1].max(axis=1))} mm")
+    rut = np.array(ruts)
+    if not np.all(np.isfinite(rut)):
+        bad = sorted({int(i) for i in np.nonzero(~np.isfinite(rut))[0]})
+        raise ValueError(f"the machine passage on profiles {bad} gave a non-finite rut")
+    return MachineRutBands(profiles=profiles, path_x=path_x, rut=rut, rut_after_wheel_mean=np.array(after),
+                           a_w=np.array(a_w), wall_time=np.array(wall), source=source)
 
 
 # The docstrings' {key} lines are shared entries (vsoil._docstrings), filled in here.
