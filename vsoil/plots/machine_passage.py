@@ -16,7 +16,9 @@ def machine_passage_figure(ds, *, title=""):
     Top row: one panel per track, the settlement just after each wheel of the track
     (``rut_after_wheel``, front first) -- the last curve is the rut after the machine -- on a
     robust scale (:func:`vsoil.plots.passage.rut_axis`: spikes marked with their depth at the
-    axis edge) with the bound c_max = eps_max h_c of each wheel (eq 1). Bottom
+    axis edge) with the bound c_max = eps_max h_c of each wheel (eq 1); with a rut band
+    (``rut_band``: the passage on a survey's profiles) its 5-95 % range along the path shaded,
+    the bands of the mean and largest depth in the legend. Bottom
     row: the contact load W + F of every wheel against its own position along the path, and
     the driver's-seat acceleration with its ISO 2631-1 a_w.
 
@@ -52,6 +54,14 @@ def machine_passage_figure(ds, *, title=""):
         for k in wheels:
             rut_axis(ax, x, ruts[k], color=f"C{k}", top=top, bound=None, downward=True,
                      label=f"after {names[k]}: mean {ruts[k].mean():.3g} mm, max {ruts[k].max():.3g} mm")
+        if "rut_band" in ds:  # the rut after the machine over the survey's profiles
+            band = 1e3 * ds["rut_band"].values[:, int(t)]
+            mean = 1e3 * ds["rut_mean_band"].values[:, int(t)]
+            peak = 1e3 * ds["rut_max_band"].values[:, int(t)]
+            ax.fill_between(x, np.minimum(band[0], top), np.minimum(band[-1], top), color="0.5", alpha=0.35, lw=0,
+                            zorder=0, label=f"5-95 % band over {ds.sizes['profile']} survey profiles: mean "
+                                            f"{mean[1]:.4g} [{mean[0]:.4g}, {mean[-1]:.4g}] mm, max {peak[1]:.4g} "
+                                            f"[{peak[0]:.4g}, {peak[-1]:.4g}] mm")
         for b in bounds:
             if b <= top:
                 ax.axhline(b, color="k", ls="--", lw=0.8, label=f"bound c_max = eps_max h_c = {b:.1f} mm (eq 1)")

@@ -20,14 +20,17 @@ Layered ground: a case with ``soil.layers`` is solved on that profile
 :func:`inflation_sweep` and :func:`machine_grid_sweep`), and its wayside field (so also the
 sweep's PPV) is the layered point load's (``profile=`` of :mod:`vsoil.ground.machine_field`,
 the wayside's loss factor, or ``q_s``/``q_p`` of a layer, as complex moduli:
-:func:`vsoil.study.layered.wave_profile`). Its time-domain passage fits its contact model to the
-half-space and is refused by the config there (docs/machine.md, section 10).
+:func:`vsoil.study.layered.wave_profile`). Its time-domain passage fits every contact to the
+layered receptance (:mod:`vsoil.study.machine_passage`).
 
 Survey bands (:func:`machine_bands`): a machine case whose survey is inverted to a profile
 ensemble (``soil.seismic_survey.inversion``) is solved, as above, on the homogeneous speeds of the
 survey (its nominal result) and on each of ``layered.profiles`` profiles drawn from the ensemble
 (:func:`vsoil.study.layered.case_profiles`): z_rms per wheel, a_w at the seat and the PPV per
-distance from the path on each, with their 5 / 50 / 95 % bands.
+distance from the path on each, with their 5 / 50 / 95 % bands. The profiles are drawn, and the
+speed checked against the slowest layer's c_R among them
+(:func:`vsoil.study.machine_case.check_profiles_speed`), before any solve; the same draw gives
+the rut band of the time-domain passage (:func:`vsoil.study.machine_passage.machine_rut_bands`).
 
 Wayside field (:func:`machine_wayside`): the contact forces of every wheel, per uncorrelated
 input component, drive the point load (Lamb's, or the layered ground's) from each wheel's position, summed coherently
@@ -57,7 +60,7 @@ from vsoil.vehicle import machine as mc
 from .._docstrings import expand_module
 from .config import case_frequencies, validate_case
 from .machine_case import (  # noqa: F401  (machine_from_case, wheel_names, check_machine_case: re-exported)
-    _at_pressure, _grid_axes, _grid_point, check_machine_case, machine_from_case, wheel_names)
+    _at_pressure, _grid_axes, _grid_point, check_machine_case, check_profiles_speed, machine_from_case, wheel_names)
 from .progress import LOGGER
 from .stages import characterize_case
 from .wayside import _axis
@@ -624,6 +627,12 @@ def machine_stage(case, *, soil=None, receptance_method="fast", survey=None):
 
     case = validate_case(case)
     soil = characterize_case(case) if soil is None else soil
+    profiles = None
+    if survey is not None:  # drawn and checked against the speed before any solve
+        from .layered import case_profiles
+
+        profiles = case_profiles(case, survey)
+        check_profiles_speed(case, profiles)
     t0 = time.perf_counter()
     solution, machine, loads = machine_solution(case, soil=soil, receptance_method=receptance_method)
     LOGGER.info("solved %d wheels x %d frequencies in %.3f s; z_rms = %s m; a_w = %.4g m/s^2 (rigid %.4g)",
@@ -649,11 +658,9 @@ def machine_stage(case, *, soil=None, receptance_method="fast", survey=None):
         LOGGER.info("operator's sweep of %d points in %.3f s (rut: %s)", grid.a_w.size, time.perf_counter() - t0,
                     "time-domain machine passages" if rut is not None else "none (no passage block), z_rms shown")
     bands = None
-    if survey is not None:
-        from .layered import case_profiles
-
+    if profiles is not None:
         t0 = time.perf_counter()
-        bands = machine_bands(case, case_profiles(case, survey), soil=soil, progress=LOGGER.info,
+        bands = machine_bands(case, profiles, soil=soil, progress=LOGGER.info,
                               receptance_method=receptance_method)
         lo, med, hi = bands.band(bands.a_w)
         plo, pmed, phi = bands.band(bands.ppv[:, 0])

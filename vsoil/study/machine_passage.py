@@ -11,6 +11,13 @@ gamma of :func:`vsoil.vehicle.machine.isotropic_coherence` between the first tra
 realization of seed + 1, rfft line by line), the per-wheel contact-filter gains of a wheel of
 another radius (as :func:`vsoil.vehicle.machine.solve`), the rheology and the remaining-compactability
 closure of every wheel's own radius (eq 1).
+
+Rut band (:func:`machine_rut_bands`): a case whose survey is inverted to a profile ensemble
+also runs the passage, on the same roughness, on each profile of the machine stage's draw
+(:func:`rut_band_profiles`, :func:`vsoil.study.layered.case_profiles`), every contact fitted to
+that profile's layered receptance (:func:`vsoil.ground.rational.fit_layered`); the mean and
+largest rut depth per track, the rut along the path and a_w get their 5 / 50 / 95 % bands
+over the profiles. The nominal passage stays on the case's own ground.
 """
 
 from __future__ import annotations
@@ -29,13 +36,13 @@ from vsoil.ground.rational import fit_layered
 from vsoil.interaction.machine_passage import simulate_machine_passage, track_of
 from vsoil.vehicle.roughness import roughness_realization
 from .config import validate_case
-from .layered import profile_band, profile_from_layers, wave_profile
+from .layered import case_profiles, profile_band, profile_from_layers, wave_profile
 from .machine_case import check_profiles_speed, machine_from_case, wheel_names
 from .progress import progress_logger
 from .stages import characterize_case
 
 __all__ = ["MachineRutBands", "machine_passage_field", "machine_passage_inputs", "machine_rut_bands",
-           "run_machine_passage", "rut_after_machine"]
+           "run_machine_passage", "rut_after_machine", "rut_band_profiles"]
 
 _DOCS = library("""
 .. length_seed
@@ -345,6 +352,40 @@ class MachineRutBands:
             Percentiles ``percentiles`` on the first axis [unit of ``values``].
         """
         return profile_band(values, self.percentiles)
+
+
+def rut_band_profiles(case, survey):
+    """The profiles of a machine passage's rut band: the machine stage's draw from the survey's ensemble.
+
+    :func:`vsoil.study.layered.case_profiles` (``layered.profiles`` drawn with
+    ``layered.seed``: the same profiles as the machine stage's bands,
+    :func:`vsoil.study.machine.machine_bands`), checked against the speed at once
+    (:func:`vsoil.study.machine_case.check_profiles_speed`), before any passage runs.
+
+    Parameters
+    ----------
+    case : mapping
+        A machine case with a ``passage`` block (validated here).
+    survey : xarray.Dataset or None
+        Its survey dataset (:func:`vsoil.io.datasets.survey_dataset`); None: no band.
+
+    Returns
+    -------
+    list of vsoil.ground.layered.LayeredHalfSpace
+        The profiles; empty without a survey.
+
+    Raises
+    ------
+    ValueError
+        If the ensemble holds no model within its acceptance misfit, or the speed is refused
+        on the profiles.
+    """
+    case = _validated(case)
+    if survey is None:
+        return []
+    profiles = case_profiles(case, survey)
+    check_profiles_speed(case, profiles)
+    return profiles
 
 
 def machine_rut_bands(case, profiles, *, progress=None, source="the survey's profile ensemble"):

@@ -79,10 +79,12 @@ rule machine_pressure:
 
 
 # machine cases with a passage block: the time-domain passage of the whole machine (the rear wheel
-# on the front's rut) -> the rut after each axle, the contact loads, the ride at the seat
+# on the front's rut) -> the rut after each axle, the contact loads, the ride at the seat; a case whose
+# survey is inverted to a profile ensemble also runs it on the machine stage's profiles (the rut band)
 rule machine_passage:
     input:
         soil=f"{RESULTS}/{{case}}/soil.nc",
+        survey=lambda w: [f"{RESULTS}/{w.case}/survey.nc"] if w.case in SURVEY_CASES else [],
         code=code("machine_passage.py"),
     output:
         data=f"{RESULTS}/{{case}}/machine_passage.nc",

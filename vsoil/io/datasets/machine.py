@@ -265,7 +265,7 @@ def _machine_grid_variables(grid, ride):
     return coords, data
 
 
-def machine_passage_dataset(result, case, field=None):
+def machine_passage_dataset(result, case, field=None, rut_bands=None):
     """Pack a time-domain machine passage into an ``xarray.Dataset``.
 
     Coordinates ``time`` [s], ``path_x`` [m], ``wheel`` (names) and ``track`` (0: y >= 0,
@@ -288,6 +288,13 @@ def machine_passage_dataset(result, case, field=None):
         ``(frame_times [s], grid_x [m], grid_y [m], velocity [m/s])`` of
         :func:`vsoil.study.machine_passage.machine_passage_field`: adds ``ground_velocity``
         (frame_time, grid_y, grid_x) and its largest magnitude per receiver ``peak_ground_velocity``.
+    rut_bands : vsoil.study.machine_passage.MachineRutBands, optional
+        The passage on the profiles drawn from a survey's ensemble: per profile
+        (``profile_rut_mean``, ``profile_rut_max`` on (``profile``, ``track``), ``profile_rut``
+        on (``profile``, ``track``, ``path_x``), ``profile_a_w``) and their 5 / 50 / 95 % bands
+        on ``percentile`` (``rut_mean_band``, ``rut_max_band``, ``rut_band`` along the path,
+        ``a_w_band``), with the profiles' layers (``profile_c_s``, ``profile_c_p``,
+        ``profile_thickness`` on ``profile_layer``).
 
     Returns
     -------
@@ -357,10 +364,68 @@ def machine_passage_dataset(result, case, field=None):
             "long_name": "vertical surface particle velocity of all contacts, summed coherently (farfield.moving_sources_field)"})
         data["peak_ground_velocity"] = (("grid_y", "grid_x"), np.abs(np.asarray(v, float)).max(axis=0), {
             "units": "m s-1", "long_name": "largest |vertical particle velocity| over the field frames"})
+    if rut_bands is not None:
+        part = _rut_band_variables(rut_bands, r)
+        coords.update(part[0])
+        data.update(part[1])
     attrs = _base_attrs(case, "time-domain machine passage")
     attrs.update(nonlinear=int(bool(r.nonlinear)), speed=float(r.speed), ground_cross_coupling="none",
                  seed=int(case.get("passage", {}).get("seed", -1)),
                  sign_convention="heights, vehicle displacements up; soil displacement, sinkage, rut down; "
                                  "contact force compression positive",
                  info=json.dumps(r.info, sort_keys=True, default=str))
+    if rut_bands is not None:
+        attrs["rut_bands_source"] = str(rut_bands.source)
+        attrs["rut_bands_wall_time_s"] = float(np.sum(rut_bands.wall_time))
     return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def _rut_band_variables(bands, result):
+    """The machine passage on a survey's profiles and its bands (:class:`vsoil.study.machine_passage.MachineRutBands`)."""
+    if bands.rut.shape[1:] != np.shape(result.rut):
+        raise ValueError(f"rut_bands holds ruts of shape {bands.rut.shape[1:]} (track, path_x), the passage "
+                         f"{np.shape(result.rut)}: not the same case")
+    n = len(bands.profiles)
+    n_layers = max(len(p.c_s) for p in bands.profiles)
+
+    def pad(rows):
+        return np.array([list(r) + [np.nan] * (n_layers - len(r)) for r in rows], float)
+
+    coords = {
+        "profile": ("profile", np.arange(n, dtype=np.int64), {"units": "1", "long_name": "profile drawn from the "
+                    f"survey's ensemble ({bands.source})"}),
+        "percentile": ("percentile", np.asarray(bands.percentiles, float), {"units": "%", "long_name": "percentile "
+                       "over the profiles"}),
+        "profile_layer": ("profile_layer", np.arange(n_layers, dtype=np.int64), {
+            "units": "1", "long_name": "layer of the profile, top first (the last: the half-space)"}),
+    }
+    on = "the time-domain machine passage on the profile (contacts fitted to its layered receptance)"
+    over = "percentile over the profiles"
+    data = {
+        "profile_c_s": (("profile", "profile_layer"), pad(p.c_s for p in bands.profiles), {
+            "units": "m s-1", "long_name": "S-wave speed of the profile's layer"}),
+        "profile_c_p": (("profile", "profile_layer"), pad(p.c_p for p in bands.profiles), {
+            "units": "m s-1", "long_name": "P-wave speed of the profile's layer"}),
+        "profile_thickness": (("profile", "profile_layer"), pad(list(p.thickness) + [np.inf] for p in bands.profiles), {
+            "units": "m", "long_name": "thickness of the profile's layer (inf: the half-space)"}),
+        "profile_rut": (("profile", "track", "path_x"), bands.rut, {
+            "units": "m", "positive": "down", "long_name": f"rut depth of the track after the machine, {on}"}),
+        "profile_rut_mean": (("profile", "track"), bands.rut_mean, {
+            "units": "m", "long_name": f"mean rut depth of the track after the machine, {on}"}),
+        "profile_rut_max": (("profile", "track"), bands.rut_max, {
+            "units": "m", "long_name": f"largest rut depth of the track after the machine, {on}"}),
+        "profile_rut_after_wheel_mean": (("profile", "wheel"), bands.rut_after_wheel_mean, {
+            "units": "m", "long_name": f"mean settlement of the wheel's track just after the wheel, {on}"}),
+        "profile_a_w": (("profile",), bands.a_w, {
+            "units": "m s-2", "long_name": f"ISO 2631-1 Wk-weighted rms acceleration at the driver's seat, {on}"}),
+        "rut_band": (("percentile", "track", "path_x"), bands.band(bands.rut), {
+            "units": "m", "positive": "down", "long_name": f"rut depth of the track after the machine at each "
+            f"point of the path, {over}"}),
+        "rut_mean_band": (("percentile", "track"), bands.band(bands.rut_mean), {
+            "units": "m", "long_name": f"mean rut depth of the track after the machine, {over}"}),
+        "rut_max_band": (("percentile", "track"), bands.band(bands.rut_max), {
+            "units": "m", "long_name": f"largest rut depth of the track after the machine, {over}"}),
+        "a_w_band": (("percentile",), bands.band(bands.a_w), {
+            "units": "m s-2", "long_name": f"ISO 2631-1 Wk-weighted rms acceleration at the driver's seat, {over}"}),
+    }
+    return coords, data
