@@ -39,6 +39,8 @@ QUARTER_CAR_ONLY_KEYS = ("vehicle", "contact_radius", "rheology", "linearization
 def _machine_case(ref_case, machine):
     case = {k: v for k, v in copy.deepcopy(ref_case).items() if k not in QUARTER_CAR_ONLY_KEYS + ("derived",)}
     case["machine"] = machine
+    if "track_width" in machine:  # the wayside rows beyond the outer wheel tracks (refused on a patch)
+        case["wayside"] = {**case.get("wayside", {}), "y": {"min": 2.0, "max": 40.0, "points": 20}}
     return case
 
 

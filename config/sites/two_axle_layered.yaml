@@ -60,3 +60,5 @@ cases:
       n_filtered: 5.0
     frequency: {min: 0.1, max: 1000.0, points: 2000}
     sinkage_band: [0.1, 150.0]   # Hz
+    wayside:                     # rows every 1 m from 2 m: outside the outer wheel tracks (|y| <= 1.14 m)
+      y: {min: 2.0, max: 40.0, points: 39}   # m

@@ -183,12 +183,14 @@ def case_profiles(case, survey=None):
     opts = case.get("layered", {})
     n_models = survey.sizes["model"]
     if "misfit" in survey and "acceptance" in survey:
-        within = int(np.count_nonzero(survey["misfit"].values <= float(survey["acceptance"])))
+        m = np.asarray(survey["misfit"].values, float)
+        within = int(np.count_nonzero(np.isfinite(m) & (m <= float(survey["acceptance"]))))
         if within == 0:
             best = float(np.min(survey["misfit"].values)) if survey["misfit"].size else float("nan")
             raise ValueError(f"the survey's profile ensemble holds no model within its acceptance misfit "
                              f"{float(survey['acceptance']):.4g} (best misfit {best:.4g}, {n_models} models): no "
-                             "profile to draw; relax soil.seismic_survey.inversion.acceptance or check the records")
+                             "profile to draw; check the records and soil.seismic_survey (f_min, f_max, the inversion's "
+                             "bounds and n_layers)")
     if n_models == 0:
         raise ValueError("the survey's profile ensemble is empty: no profile to draw")
     n = min(int(opts.get("profiles", 8)), n_models)

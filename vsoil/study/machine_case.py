@@ -331,9 +331,11 @@ def check_machine_case(case, fail):
 
 
 def _check_receivers(case, fail):
-    """Named wayside receivers outside every wheel's track (the machine would drive over them)."""
+    """Named wayside receivers outside every wheel's track (the machine would drive over them), and the
+    receiver grid outside the machine's footprint (:func:`check_receiver_grid`)."""
     machine, _ = machine_from_case(case, fail)
     pos, radii = machine.positions(), machine.radii()
+    check_receiver_grid(case, machine, fail)
     for name, (_, ry) in case["wayside"]["receivers"].items():
         for (_, yw), r in zip(pos, radii):
             if abs(ry - yw) < r:
@@ -345,6 +347,44 @@ def _check_receivers(case, fail):
         if np.any(np.abs(d - pos[:, 1]) < radii):
             fail("machine.sweep.ppv_distance", f"{d} m lies in the track of a wheel: the machine drives over "
                  "the receiver")
+
+
+def check_receiver_grid(case, machine, fail):
+    """Refuse a wayside receiver grid inside the machine's footprint.
+
+    The rows y of the ``wayside.y`` grid are receivers beside the path of the machine's
+    centre line; the machine covers |y| <= max_w(|y_w| + r_w) (the outer wheel tracks: half
+    the track width plus the patch radius). Refused: a grid whose rows all lie within that
+    footprint (a machine wider than the receiver grid: no row is wayside), and any row on a
+    wheel's track, |y - y_w| < r_w (the contact patch passes over those receivers; the point
+    load's field there is meaningless).
+
+    Parameters
+    ----------
+    case : mapping
+        Machine case with a ``wayside`` block (defaults filled).
+    machine : vsoil.vehicle.machine.Machine
+        Its machine (:func:`machine_from_case`).
+    fail : callable
+        ``fail(key, reason)``, which raises the caller's error.
+    """
+    spec = case["wayside"]["y"]
+    y = np.linspace(float(spec["min"]), float(spec["max"]), int(spec["points"]))
+    pos, radii = machine.positions(), machine.radii()
+    width = float(case["machine"].get("track_width", 2.0 * float(np.max(np.abs(pos[:, 1])))))
+    outer = float(np.max(np.abs(pos[:, 1]) + radii))
+    k = int(np.argmax(np.abs(pos[:, 1]) + radii))
+    grid = f"the wayside.y grid [{y[0]:g}, {y[-1]:g}] m ({y.size} rows)"
+    if np.all(np.abs(y) <= outer):
+        fail("wayside.y", f"{grid} lies within the machine's footprint |y| <= {outer:.3g} m (track width {width:g} m, "
+             f"patch radius {radii[k]:.3g} m, patch width {2 * radii[k]:.3g} m): the machine is wider than the "
+             "receiver grid; put the rows beyond the outer wheel tracks")
+    on = np.abs(y[:, None] - pos[None, :, 1]) < radii[None, :]
+    if on.any():
+        i, w = (int(a[0]) for a in np.nonzero(on))
+        fail("wayside.y", f"{grid}: the row y = {y[i]:.4g} m lies on the contact patch of a wheel at y = "
+             f"{pos[w, 1]:g} m (track width {width:g} m, patch radius {radii[w]:.3g} m, patch width "
+             f"{2 * radii[w]:.3g} m): the machine drives over it; start the rows beyond {outer:.3g} m")
 
 
 def _check_grid(case, grid, fail):

@@ -26,6 +26,16 @@ sample standard deviation of the same pick over the blows, and a floor of
 :data:`SD_FLOOR` of the velocity (blows so alike that their scatter says nothing of the
 uncertainty of the pick itself).
 
+Refusal: the stages downstream of a survey case (:func:`ensemble_consumers`: the layered
+stage, or a machine case's bands and rut band) draw their profiles from the accepted models,
+so a survey whose inversion accepts no model within its tolerance (misfit <= the acceptance
+level, finite) is refused in the survey job itself (:func:`check_ensemble`), before survey.nc
+is written, and no downstream job starts on it. Nothing of it is knowable at validation: the
+acceptance level is never below the best misfit (``chi2``: sqrt(m_min^2 + chi2_p(q)/N),
+:func:`vsoil.survey.inversion.invert_dispersion`), so the ensemble is empty only when every
+evaluated model's misfit is non-finite (no Rayleigh mode of any model at the picked
+frequencies), which only the inversion shows.
+
 Limits: one source position per survey (several blows).
 """
 
@@ -43,7 +53,8 @@ from vsoil.survey import sasw
 from ..io.survey import read_survey
 from .stages import characterize_case
 
-__all__ = ["SD_FLOOR", "SurveyStage", "survey_block", "survey_dispersion", "survey_stage"]
+__all__ = ["SD_FLOOR", "SurveyStage", "check_ensemble", "ensemble_consumers", "survey_block", "survey_dispersion",
+           "survey_stage"]
 
 #: Smallest standard deviation of a dispersion point, as a fraction of its velocity [-]:
 #: the coefficient of variation below which Foti et al. (2018, sec. 5.3) find picks of
@@ -224,6 +235,61 @@ def _blow_scatter(f, c, mode, blow_ridges):
     return out
 
 
+def ensemble_consumers(case):
+    """Return the stages downstream of a survey case that draw their profiles from its ensemble.
+
+    Parameters
+    ----------
+    case : mapping
+        A resolved case.
+
+    Returns
+    -------
+    list of str
+        The stages (rule names, with what they draw): a machine case's ``machine_survey``
+        bands and, with a ``passage`` block, the ``machine_passage`` rut band; another case's
+        ``layered`` stage. Empty for a case without a survey to invert.
+    """
+    if survey_block(case) is None:
+        return []
+    if "machine" in case:
+        out = ["machine_survey (bands of z_rms, a_w and PPV)"]
+        if "passage" in case:
+            out.append("machine_passage (the rut band)")
+        return out
+    return ["layered (bands of z_rms, a_w and PPV)"]
+
+
+def check_ensemble(result, consumers):
+    """Refuse an inversion whose ensemble holds no model within its tolerance, when stages need it.
+
+    Parameters
+    ----------
+    result : vsoil.survey.inversion.InversionResult
+        The inversion (``misfit`` of the models kept, ``acceptance`` level).
+    consumers : sequence of str
+        The stages that need the ensemble (:func:`ensemble_consumers`); none: nothing checked.
+
+    Raises
+    ------
+    ValueError
+        Naming the best misfit, the tolerance (acceptance level), the models evaluated and the
+        stages that would have drawn from the ensemble.
+    """
+    if not consumers:
+        return
+    misfit = np.asarray(result.misfit, float)
+    level = float(result.acceptance)
+    if np.any(np.isfinite(misfit) & (misfit <= level)):
+        return
+    best = float(np.min(misfit)) if misfit.size else float("nan")
+    raise ValueError(f"the survey's inversion accepted no model within its tolerance: best misfit {best:.4g} vs "
+                     f"acceptance level {level:.4g} ({misfit.size} models kept of {result.n_evaluated} evaluated); "
+                     f"{', '.join(consumers)} need(s) profiles drawn from the ensemble, so the survey stops here: "
+                     "check the records and soil.seismic_survey (f_min, f_max, the inversion's c_s_bounds, "
+                     "thickness_bounds, n_layers)")
+
+
 def survey_stage(case, *, progress=None):
     """Run the survey of a case to its layered profile ensemble.
 
@@ -242,7 +308,9 @@ def survey_stage(case, *, progress=None):
     Raises
     ------
     ValueError
-        If the case has no survey to invert, or its records yield no usable dispersion.
+        If the case has no survey to invert, its records yield no usable dispersion, or its
+        ensemble holds no model within tolerance while a downstream stage needs it
+        (:func:`check_ensemble`).
     """
     blk = survey_block(case)
     if blk is None:
@@ -264,6 +332,7 @@ def survey_stage(case, *, progress=None):
         f"{sorted(set(mode.tolist()))})")
     rho = float(characterize_case(case).rho)  # eq (2), from the soil tests
     result = inversion.invert_dispersion(f, c, sd, mode=mode, density=rho, **elastic, **opts)
+    check_ensemble(result, ensemble_consumers(case))
     return SurveyStage(stack=stack, quality=d["quality"], reversed_receivers=d["reversed_receivers"],
                        image=d["image"], picks=d["picks"], curve=curve, data=(f, c, sd), pairs=pairs, result=result,
                        files=[str(p) for p in blk["files"]], ridges=d["ridges"], modes=mode)
