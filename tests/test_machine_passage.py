@@ -318,3 +318,33 @@ def test_machine_case_stage_dataset_and_rut_after_machine():
         assert ax.yaxis_inverted() and "[mm]" in ax.get_ylabel()
         labels = [t.get_text() for t in ax.get_legend().get_texts()]
         assert any("c_max" in t for t in labels)
+
+
+def test_transfer_by_block_elimination_is_the_dense_solve():
+    """_MachineSystem.transfer eliminates the wheels' blocks (coupled only through the body) and solves the
+    body's Schur complement: the same (i omega I - A)^-1 B as the dense solve, here on layered fits of
+    high order (a soft layer over stiffer ground, 4 wheels with roll)."""
+    from vsoil.ground import layered
+    from vsoil.ground.rational import fit_layered
+    from vsoil.interaction.machine_passage import _MachineSystem
+
+    prof = layered.LayeredHalfSpace(thickness=(1.5,), c_p=(300.0, 750.0), c_s=(60.0, 150.0), rho=(1560.0, 1560.0))
+    machine = two_axle(track_width=1.8)
+    fits = [fit_layered(prof, radius=R)] * machine.n_wheels
+    sysm = _MachineSystem(machine, fits)
+    assert sysm.n > 40 and sysm.nb == 3
+    omega = 2 * np.pi * np.concatenate([[0.0], np.geomspace(0.05, 300.0, 120)])
+    Hz, HF = sysm.transfer(omega)
+    P = 1j * omega[:, None, None] * np.eye(sysm.n)[None] - sysm.A[None]
+    dense = np.linalg.solve(P, sysm.B[None] + 0j)
+
+    def backward_error(X):  # normwise, per frequency
+        return np.abs(P @ X - sysm.B[None]).max(axis=(1, 2)) / (np.abs(P).max(axis=(1, 2)) * np.abs(X).max(axis=(1, 2)))
+
+    # both backward stable (measured 3.6e-24 and 3.3e-24); P is ill-conditioned at the fits' fast
+    # poles (cond ~1e17 near 144 Hz), so the two agree to cond x eps there: measured 1.1e-9
+    assert backward_error(Hz).max() < 1e-15 and backward_error(dense).max() < 1e-15
+    scale = np.abs(dense).max(axis=(1, 2))[:, None, None]
+    assert np.max(np.abs(Hz - dense) / scale) < 1e-7
+    HF_dense = np.einsum("wi,kij->kwj", sysm.CF, dense) + np.diag(sysm.DF)[None]
+    np.testing.assert_allclose(HF, HF_dense, rtol=1e-7, atol=1e-7 * np.abs(HF_dense).max())

@@ -271,3 +271,7 @@ def test_one_config_study_schedules_every_answer(tmp_path):
     job = job[:job.index("\n\n")] if "\n\n" in job else job
     assert "results/surveyed_tractor/tractor_on_site/survey.nc" in job
     assert "reports/surveyed_tractor/tractor_on_site/machine_bands.png" in job
+    # the passage reads the same survey: its rut band is on the machine stage's profiles
+    job = run.stdout[run.stdout.index("rule machine_passage:"):]
+    job = job[:job.index("\n\n")] if "\n\n" in job else job
+    assert "results/surveyed_tractor/tractor_on_site/survey.nc" in job
