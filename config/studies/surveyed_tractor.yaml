@@ -11,9 +11,10 @@
 #   wheel, a_w and PPV against distance (machine.nc *_band, machine_bands.png);
 # - the inflation-pressure sweep (machine_pressure.png);
 # - the time-domain machine passage (rut per track, rear wheels on the front's rut) and its rerun recording
-#   (machine_passage.nc, machine_passage.png, machine_passage.rrd), on the survey's homogeneous speeds: the
-#   time-domain passage is not yet layered-aware (its contact model is fitted to the half-space), so the
-#   rut has no band yet.
+#   (machine_passage.nc, machine_passage.png, machine_passage.rrd), on the survey's homogeneous speeds, and
+#   the same passage (same roughness) on the same 8 profiles, every contact fitted to the profile's layered
+#   receptance: the rut band (machine_passage.nc rut_band along the path, rut_mean_band and rut_max_band per
+#   track, a_w_band; shaded in machine_passage.png; each profile and its cost in machine_passage.log).
 study: surveyed_tractor
 description: >
   The two-axle tractor of config/sites/two_axle.yaml (about 6.4 t, 20 km/h) on the layered site surveyed
@@ -31,7 +32,7 @@ cases:
         f_min: 8.0               # Hz
         f_max: 70.0              # Hz
         inversion: {n_layers: 3, seed: 1}
-    layered: {profiles: 8, seed: 0}   # profiles drawn from the survey's ensemble for the bands
+    layered: {profiles: 8, seed: 0}   # profiles drawn from the survey's ensemble for the bands and the rut band
     machine:
       body_mass: 5200            # kg, sprung
       pitch_inertia: 6300        # kg m^2 (radius of gyration 1.1 m)
