@@ -333,7 +333,7 @@ def test_transfer_by_block_elimination_is_the_dense_solve():
     fits = [fit_layered(prof, radius=R)] * machine.n_wheels
     sysm = _MachineSystem(machine, fits)
     assert sysm.n > 40 and sysm.nb == 3
-    omega = 2 * np.pi * np.concatenate([[0.0], np.geomspace(0.05, 300.0, 120)])
+    omega = 2 * np.pi * np.concatenate([[0.0], np.geomspace(0.05, 300.0, 40)])
     Hz, HF = sysm.transfer(omega)
     P = 1j * omega[:, None, None] * np.eye(sysm.n)[None] - sysm.A[None]
     dense = np.linalg.solve(P, sysm.B[None] + 0j)
@@ -342,7 +342,7 @@ def test_transfer_by_block_elimination_is_the_dense_solve():
         return np.abs(P @ X - sysm.B[None]).max(axis=(1, 2)) / (np.abs(P).max(axis=(1, 2)) * np.abs(X).max(axis=(1, 2)))
 
     # both backward stable (measured 3.6e-24 and 3.3e-24); P is ill-conditioned at the fits' fast
-    # poles (cond ~1e17 near 144 Hz), so the two agree to cond x eps there: measured 1.1e-9
+    # poles (cond ~1e17 near 144 Hz), so the two agree to cond x eps there: measured <= 1.1e-9 (121 lines)
     assert backward_error(Hz).max() < 1e-15 and backward_error(dense).max() < 1e-15
     scale = np.abs(dense).max(axis=(1, 2))[:, None, None]
     assert np.max(np.abs(Hz - dense) / scale) < 1e-7

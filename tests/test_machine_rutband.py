@@ -17,6 +17,7 @@ import xarray as xr
 from vsoil.ground import layered
 from vsoil.study.config import ConfigError, validate_case
 from vsoil.study.validation import load_study
+from tests.test_cf import _check, cfchecks  # noqa: F401 (the checker fixture)
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -83,7 +84,7 @@ def test_band_over_two_profiles_is_ordered_finite_and_spans_them(runs):
     np.testing.assert_array_equal(b.rut[0], runs.same.rut[0])  # the profile P of both calls
 
 
-def test_rut_band_in_the_dataset_and_figure(runs, tmp_path):
+def test_rut_band_in_the_dataset_and_figure(runs, tmp_path, cfchecks):  # noqa: F811
     from vsoil.io.datasets import machine_passage_dataset, read_netcdf, write_netcdf
     from vsoil.plots.machine_passage import machine_passage_figure
     from vsoil.study.machine_passage import run_machine_passage
@@ -101,7 +102,10 @@ def test_rut_band_in_the_dataset_and_figure(runs, tmp_path):
     # the nominal passage is the case's own (homogeneous) one, unchanged by the band
     np.testing.assert_array_equal(ds["rut"].values, nominal.rut)
     np.testing.assert_allclose(ds["profile_c_s"].values[1], runs.q.c_s)
-    back = read_netcdf(write_netcdf(ds, tmp_path / "machine_passage.nc"))
+    path = write_netcdf(ds, tmp_path / "machine_passage.nc")
+    _, found = _check(cfchecks, path)
+    assert not found["FATAL"] and not found["ERROR"], found
+    back = read_netcdf(path)
     np.testing.assert_array_equal(back["rut_band"].values, ds["rut_band"].values)
     assert back.attrs["rut_bands_source"] == "the survey's profile ensemble"
     fig = machine_passage_figure(ds, title="test")
