@@ -1,11 +1,13 @@
 """The inputs of a machine case: its ``machine:`` block -> a :class:`vsoil.vehicle.machine.Machine`.
 
 The builder (:func:`machine_from_case`) and the cross-key checks of a machine case
-(:func:`check_machine_case`), which the config layer (:func:`vsoil.study.config.validate_case`)
+(:func:`check_machine_case`, among them the receiver grid against the machine's footprint,
+:func:`check_receiver_grid`), which the config layer (:func:`vsoil.study.config.validate_case`)
 calls with its own ``fail`` and the machine stage (:mod:`vsoil.study.machine`) calls to build
 the machine it solves, so that a valid case builds and solves. They need no stage, only the
 vehicle physics, so they sit below both (the wheel statics are described in
-:mod:`vsoil.study.machine`).
+:mod:`vsoil.study.machine`). :func:`check_profiles_speed` is the speed check for profiles
+known only at a job's start (drawn from a survey's ensemble).
 """
 
 from __future__ import annotations
