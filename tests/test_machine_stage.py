@@ -39,6 +39,8 @@ QUARTER_CAR_ONLY_KEYS = ("vehicle", "contact_radius", "rheology", "linearization
 def _machine_case(ref_case, machine):
     case = {k: v for k, v in copy.deepcopy(ref_case).items() if k not in QUARTER_CAR_ONLY_KEYS + ("derived",)}
     case["machine"] = machine
+    if "track_width" in machine:  # the wayside rows beyond the outer wheel tracks (refused on a patch)
+        case["wayside"] = {**case.get("wayside", {}), "y": {"min": 2.0, "max": 40.0, "points": 20}}
     return case
 
 
@@ -269,3 +271,7 @@ def test_one_config_study_schedules_every_answer(tmp_path):
     job = job[:job.index("\n\n")] if "\n\n" in job else job
     assert "results/surveyed_tractor/tractor_on_site/survey.nc" in job
     assert "reports/surveyed_tractor/tractor_on_site/machine_bands.png" in job
+    # the passage reads the same survey: its rut band is on the machine stage's profiles
+    job = run.stdout[run.stdout.index("rule machine_passage:"):]
+    job = job[:job.index("\n\n")] if "\n\n" in job else job
+    assert "results/surveyed_tractor/tractor_on_site/survey.nc" in job

@@ -1,11 +1,13 @@
 """The inputs of a machine case: its ``machine:`` block -> a :class:`vsoil.vehicle.machine.Machine`.
 
 The builder (:func:`machine_from_case`) and the cross-key checks of a machine case
-(:func:`check_machine_case`), which the config layer (:func:`vsoil.study.config.validate_case`)
+(:func:`check_machine_case`, among them the receiver grid against the machine's footprint,
+:func:`check_receiver_grid`), which the config layer (:func:`vsoil.study.config.validate_case`)
 calls with its own ``fail`` and the machine stage (:mod:`vsoil.study.machine`) calls to build
 the machine it solves, so that a valid case builds and solves. They need no stage, only the
 vehicle physics, so they sit below both (the wheel statics are described in
-:mod:`vsoil.study.machine`).
+:mod:`vsoil.study.machine`). :func:`check_profiles_speed` is the speed check for profiles
+known only at a job's start (drawn from a survey's ensemble).
 """
 
 from __future__ import annotations
@@ -217,6 +219,42 @@ def check_layered_speed(case, fail):
              f"Mach {MACH_REFUSE}")
 
 
+def check_profiles_speed(case, profiles):
+    """Refuse a machine's speed from :data:`vsoil.study.validation_base.MACH_REFUSE` of the slowest c_R of profiles.
+
+    The check of :func:`check_layered_speed` for profiles known only at a job's start
+    (those drawn from a survey's ensemble, :func:`vsoil.study.layered.case_profiles`): the
+    slowest layer's Rayleigh speed over every profile drawn.
+
+    Parameters
+    ----------
+    case : mapping
+        Validated case with ``speed`` [m/s].
+    profiles : sequence of vsoil.ground.layered.LayeredHalfSpace
+        The elastic profiles the machine is to run on.
+
+    Raises
+    ------
+    ValueError
+        Naming the speed, its Mach number, the profile and layer of the slowest c_R and their speeds.
+    """
+    slowest = None
+    for k, prof in enumerate(profiles):
+        for j, (c_p, c_s) in enumerate(zip(prof.c_p, prof.c_s)):
+            c_r = _rayleigh_speed(float(c_p), float(c_s))
+            if slowest is None or c_r < slowest[0]:
+                slowest = (c_r, k, j, float(c_p), float(c_s))
+    if slowest is None:
+        return
+    c_r, k, j, c_p, c_s = slowest
+    mach = float(case["speed"]) / c_r
+    if mach >= MACH_REFUSE:
+        raise ValueError(f"speed: {case['speed']} m/s is Mach {mach:.2f} of the slowest layer's Rayleigh speed over "
+                         f"the {len(profiles)} profiles drawn (profile {k}, layer {j}: c_P {c_p:.4g} m/s, c_S "
+                         f"{c_s:.4g} m/s, c_R {c_r:.4g} m/s): the moving-load field is singular at the wave speed and "
+                         f"its quasi-static model is refused from Mach {MACH_REFUSE}")
+
+
 def check_layered_passage_record(case, fail):
     """Refuse a passage on ``soil.layers`` too short for the moving-load field of its recording grid.
 
@@ -295,9 +333,11 @@ def check_machine_case(case, fail):
 
 
 def _check_receivers(case, fail):
-    """Named wayside receivers outside every wheel's track (the machine would drive over them)."""
+    """Named wayside receivers outside every wheel's track (the machine would drive over them), and the
+    receiver grid outside the machine's footprint (:func:`check_receiver_grid`)."""
     machine, _ = machine_from_case(case, fail)
     pos, radii = machine.positions(), machine.radii()
+    check_receiver_grid(case, machine, fail)
     for name, (_, ry) in case["wayside"]["receivers"].items():
         for (_, yw), r in zip(pos, radii):
             if abs(ry - yw) < r:
@@ -309,6 +349,44 @@ def _check_receivers(case, fail):
         if np.any(np.abs(d - pos[:, 1]) < radii):
             fail("machine.sweep.ppv_distance", f"{d} m lies in the track of a wheel: the machine drives over "
                  "the receiver")
+
+
+def check_receiver_grid(case, machine, fail):
+    """Refuse a wayside receiver grid inside the machine's footprint.
+
+    The rows y of the ``wayside.y`` grid are receivers beside the path of the machine's
+    centre line; the machine covers |y| <= max_w(|y_w| + r_w) (the outer wheel tracks: half
+    the track width plus the patch radius). Refused: a grid whose rows all lie within that
+    footprint (a machine wider than the receiver grid: no row is wayside), and any row on a
+    wheel's track, |y - y_w| < r_w (the contact patch passes over those receivers; the point
+    load's field there is meaningless).
+
+    Parameters
+    ----------
+    case : mapping
+        Machine case with a ``wayside`` block (defaults filled).
+    machine : vsoil.vehicle.machine.Machine
+        Its machine (:func:`machine_from_case`).
+    fail : callable
+        ``fail(key, reason)``, which raises the caller's error.
+    """
+    spec = case["wayside"]["y"]
+    y = np.linspace(float(spec["min"]), float(spec["max"]), int(spec["points"]))
+    pos, radii = machine.positions(), machine.radii()
+    width = float(case["machine"].get("track_width", 2.0 * float(np.max(np.abs(pos[:, 1])))))
+    outer = float(np.max(np.abs(pos[:, 1]) + radii))
+    k = int(np.argmax(np.abs(pos[:, 1]) + radii))
+    grid = f"the wayside.y grid [{y[0]:g}, {y[-1]:g}] m ({y.size} rows)"
+    if np.all(np.abs(y) <= outer):
+        fail("wayside.y", f"{grid} lies within the machine's footprint |y| <= {outer:.3g} m (track width {width:g} m, "
+             f"patch radius {radii[k]:.3g} m, patch width {2 * radii[k]:.3g} m): the machine is wider than the "
+             "receiver grid; put the rows beyond the outer wheel tracks")
+    on = np.abs(y[:, None] - pos[None, :, 1]) < radii[None, :]
+    if on.any():
+        i, w = (int(a[0]) for a in np.nonzero(on))
+        fail("wayside.y", f"{grid}: the row y = {y[i]:.4g} m lies on the contact patch of a wheel at y = "
+             f"{pos[w, 1]:g} m (track width {width:g} m, patch radius {radii[w]:.3g} m, patch width "
+             f"{2 * radii[w]:.3g} m): the machine drives over it; start the rows beyond {outer:.3g} m")
 
 
 def _check_grid(case, grid, fail):
