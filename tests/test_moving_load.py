@@ -222,3 +222,35 @@ def test_bad_inputs_are_refused():
         ml.moving_frame_green_wavenumber(5.0, ELASTIC, 5.0, length=100.0, n=64)
     with pytest.raises(ValueError, match="LayeredHalfSpace"):
         ml.check_speed(5.0, "clay")
+
+
+def test_fast_path_equals_the_frozen_old_implementation():
+    # the speed-up (issue 20) changed no number: against the frozen copy of the code before it
+    # (tests/_frozen_moving_load.py), two tracks, four contacts, a receiver on a track, a
+    # record of two impulse-response windows
+    from tests import _frozen_moving_load as old
+
+    t, F = _record(n=200, fs=40.0)
+    Fw = np.vstack([F, 0.9 * F, F[::-1], 0.8 * F])
+    wx, wy = [0.0, 0.0, -2.5, -2.5], [-0.9, 0.9, -0.9, 0.9]
+    gx, gy = np.linspace(-12.0, 12.0, 7), np.array([-0.9, 0.05, 3.0, 8.0, 16.0])
+    kw = dict(start_x=-10.0, f_max=8.0)
+    new = ml.moving_load_field(t, Fw, wx, wy, gx, gy, LAYERED, 4.0, **kw)
+    ref = old.moving_load_field(t, Fw, wx, wy, gx, gy, LAYERED, 4.0, **kw)
+    for name in ("displacement", "velocity", "displacement_quasi_static", "velocity_quasi_static"):
+        a, b = getattr(new, name), getattr(ref, name)
+        err = np.abs(a - b).max() / np.abs(b).max()
+        assert err <= 1e-10, (name, err)
+
+
+def test_threads_do_not_change_the_field(monkeypatch):
+    # the rows are shared out to threads, each writing its own: 1 and 3 threads, same bits
+    t, F = _record(n=200, fs=40.0)
+    args = (t, np.vstack([F, F[::-1]]), [0.0, -2.0], [-0.9, 0.9], np.linspace(-6.0, 6.0, 4),
+            np.array([2.0, 5.0, 9.0, 13.0, 20.0]), ELASTIC, 4.0)
+    out = []
+    for n in (1, 3):
+        monkeypatch.setattr(ml, "_workers", lambda n=n: n)
+        out.append(ml.moving_load_field(*args, start_x=-10.0, f_max=8.0))
+    for name in ("displacement", "velocity"):
+        assert np.array_equal(getattr(out[0], name), getattr(out[1], name)), name

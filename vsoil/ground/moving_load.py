@@ -80,11 +80,13 @@ References
 from __future__ import annotations
 
 import math
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
 from scipy import fft as scipy_fft
-from scipy import special
+from scipy import sparse, special
 
 from vsoil import assessment
 from vsoil._docstrings import expand_module, library
@@ -411,40 +413,99 @@ class _ImpulseTable:
         m = self.FINE
         rf = r0 + dr + np.arange((nr - 3) * m) * (dr / m)
         i, wl = lagrange4_stencil((rf - r0) / dr, nr)
-        self.rf = rf
-        self.h = np.ascontiguousarray(sum(wl[:, k, None] * h[i + k] for k in range(4)).T)
+        hf = sum(wl[:, k, None] * h[i + k] for k in range(4)).T  # (n_tau, n_rf)
+        # rows in the order of tau_k = (k - n_neg) dt (the table is periodic in T_G): the
+        # sample (tau_k, r_j) sits at k n_rf + j, and one tau's radii are read in order
+        hf = np.ascontiguousarray(hf[np.mod(np.arange(band.n_tau) - band.n_neg, band.n_tau)])
+        self.r_lo = float(rf[0])
+        self.r_top = float(rf[-1])
+        self.inv_step = m / dr  # 1 / step of the fine grid [1/m]
+        self.h = hf
+        # increments to the next node (zero at the last: the value is held beyond it)
+        self.dh = np.zeros_like(hf)
+        self.dh[:, :-1] = hf[:, 1:] - hf[:, :-1]
         self.n_tau = band.n_tau
 
 
-def _moving_frame(table, band, speed, X, Yabs, n_q):
-    """ubar at the harmonics omega_q = 2 pi q / T, q < n_q, shape (n_Y, n_X, n_q).
+#: Samples per chunk of the interpolation in :func:`_moving_frame` (a few arrays of this size
+#: stay in a core's L2 cache).
+_CHUNK = 16384
+
+
+def _workers():
+    """Threads for the block loops: the cores this process may use [-]."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on every platform
+        return max(1, os.cpu_count() or 1)
+
+
+def _in_threads(fn, jobs, threads):
+    """Run ``fn(job)`` for every job, in ``threads`` threads (each job writes its own slice)."""
+    jobs = list(jobs)
+    n_thr = min(_workers() if threads is None else int(threads), len(jobs))
+    if n_thr <= 1:
+        for job in jobs:
+            fn(job)
+        return
+    with ThreadPoolExecutor(n_thr) as pool:
+        for _ in pool.map(fn, jobs):
+            pass
+
+
+def _moving_frame(table, band, speed, X, Yabs, n_q, threads=None):
+    """ubar at the harmonics omega_q = 2 pi q / T, q < n_q, shape (n_Y, n_q, n_X).
 
     ubar(X) = sum_k dt e^{-i omega_q tau_k} h(r(X + V tau_k, Y), tau_k) over the table's
     samples, tau from -n_neg dt to (n - n_neg - 1) dt (h is two-sided: see _PRECURSOR): the
     ascending samples zero-padded to the record length, one real FFT, times
-    e^{i omega_q n_neg dt}.
+    e^{i omega_q n_neg dt}. The table is read by linear interpolation on its uniform fine r
+    grid (the value ``np.interp`` gives, the node found by division instead of a search), a
+    few taus at a time (arrays that stay in cache); the |Y| values are shared out to
+    ``threads`` threads (default: every core of the process).
     """
     n = band.n_tau
     n_neg = band.n_neg
-    k = np.arange(n)
-    tau = (k - n_neg) * band.dt_g
-    col = np.mod(k - n_neg, n)  # table column (periodic in T_G) of each tau
+    tau = (np.arange(n) - n_neg) * band.dt_g
     n_pad = int(round(band.record / band.t_g)) * n
-    phase = np.exp(2j * np.pi * np.arange(n_q) * n_neg / n_pad) * band.dt_g
-    U = np.empty((Yabs.size, X.size, n_q), dtype=complex)
-    r_lo = table.rf[0]
-    block = max(1, int(2e6 // (X.size * n)))
-    for j0 in range(0, Yabs.size, block):
-        y2 = Yabs[j0:j0 + block, None] ** 2
-        nb = y2.shape[0]
-        H = np.empty((n, nb, X.size))
-        for kk in range(n):
-            R = np.sqrt((X[None, :] + speed * tau[kk]) ** 2 + y2)
-            np.maximum(R, r_lo, out=R)
-            H[kk] = np.interp(R, table.rf, table.h[col[kk]])
-            H[kk] /= R
-        S = scipy_fft.rfft(H.reshape(n, -1), n=n_pad, axis=0, workers=-1)[:n_q] * phase[:, None]
-        U[j0:j0 + nb] = S.T.reshape(nb, X.size, n_q)
+    phase = np.exp(2j * np.pi * np.arange(n_q) * n_neg / n_pad)[:, None] * band.dt_g
+    U = np.empty((Yabs.size, n_q, X.size), dtype=complex)
+    xi2 = (X[None, :] + speed * tau[:, None]) ** 2  # (n, n_X): (X + V tau)^2
+    n_rf = table.h.shape[1]
+    k_off = (np.arange(n) * n_rf)[:, None]  # start of each tau's row in the flat table
+    ck = max(1, _CHUNK // X.size)  # taus per chunk
+    r_lo, inv = table.r_lo, table.inv_step
+    top = bool(Yabs.size) and float(np.sqrt(xi2.max() + float(np.max(Yabs)) ** 2)) >= table.r_top
+
+    def rows(js):
+        H = np.zeros((n_pad, X.size))  # rows n.. stay zero (the padding)
+        for j in js:
+            y2 = float(Yabs[j]) ** 2
+            low = Yabs[j] < r_lo  # distances below r_lo occur (clamped to it)
+            for k0 in range(0, n, ck):
+                k1 = min(k0 + ck, n)
+                R = xi2[k0:k1] + y2
+                np.sqrt(R, out=R)
+                if low:
+                    np.maximum(R, r_lo, out=R)
+                s = R - r_lo
+                s *= inv
+                i = s.astype(np.intp)
+                if top:
+                    np.minimum(i, n_rf - 1, out=i)
+                s -= i
+                i += k_off[k0:k1]
+                Hc = H[k0:k1]
+                np.take(table.h, i, out=Hc)
+                d = np.take(table.dh, i)
+                d *= s
+                Hc += d
+                Hc /= R
+            S = scipy_fft.rfft(H, axis=0, workers=1)
+            np.multiply(S[:n_q], phase, out=U[j])
+
+    n_thr = max(1, min(_workers() if threads is None else int(threads), Yabs.size))
+    _in_threads(rows, [range(i, Yabs.size, n_thr) for i in range(n_thr)], n_thr)
     return U
 
 
@@ -519,7 +580,7 @@ def moving_frame_green(X, Y, frequency, profile, speed, *, duration=None, r_min=
     r_hi = float(np.sqrt((np.abs(Xa).max() + abs(v) * band.t_g) ** 2 + Yabs.max() ** 2)) + 1.0
     table = _ImpulseTable(profile, band, r_min, r_hi, green)
     U = _moving_frame(table, band, v, Xa, Yabs, q + 1)
-    return U[:, :, q]
+    return U[:, q, :]
 
 
 def _flexibility_rows(kr, omega, profile):
@@ -752,59 +813,61 @@ def moving_load_field(time, contact_force, wheel_x, wheel_y, grid_x, grid_y, pro
     sft = pos - (i_st + 1)
     wd = np.stack([-(3 * sft**2 - 6 * sft + 2) / 6, (3 * sft**2 - 4 * sft - 1) / 2,
                    -(3 * sft**2 - 2 * sft - 2) / 2, (3 * sft**2 - 1) / 6], axis=-1) / dX
-    nn = np.arange(n_t)[:, None]
+    # the stencils as sparse matrices from the X grid (quasi-static part, steady in the moving
+    # frame) and from the (time, X) grid (dynamic part) to the (time, receiver) samples
+    n_rec = n_t * gx.size
+    ptr = np.arange(0, 4 * n_rec + 1, 4)
+    col_q = (i_st[..., None] + np.arange(4)).reshape(-1)
+    col_d = col_q + np.repeat(np.arange(n_t) * nX, 4 * gx.size)
+
+    def stencil(weights, cols, n_cols):
+        return sparse.csr_array((weights.reshape(-1), cols, ptr), shape=(n_rec, n_cols))
+
+    wv = -v * wd  # d/dt = -V d/dX at fixed time
+    S_q, S_qv = stencil(w_st, col_q, nX), stencil(wv, col_q, nX)
+    S_d, S_dv = stencil(w_st, col_d, n_t * nX), stencil(wv, col_d, n_t * nX)
     disp = np.empty((n_t, gy.size, gx.size))
     vel = np.empty_like(disp)
     disp_qs = np.empty_like(disp)
     vel_qs = np.empty_like(disp)
     scale = np.full(n_q, 0.5 * n_t)
     scale[0] = 0.0  # the static load is the quasi-static part, summed apart
-    i_omega = 2j * np.pi * np.arange(n_q) / T
+    i_omega = (2j * np.pi * np.arange(n_q) / T)[:, None]
     n_half = n_t // 2 + 1
     offs = (shift.max() - shift).astype(int)  # index of X[m] - wheel_x[s] on X_ext is m + offs[s]
-    rows_per_block = max(1, int(2e6 // (nX * n_q * tracks.size)))
+    n_thr = _workers()
+    # rows per block: the spectra and histories of a block, 2 x rows x n_t x n_X doubles,
+    # about 50 MB; at least one block per thread
+    rows_per_block = max(1, min(int(3e6 // (n_t * nX)), -(-gy.size // n_thr)))
+    shape = (n_t, gx.size)
 
-    def gather(B, weights, time_dependent):
-        """sum_k4 w B at the stencils for each set of weights, (n_t, n_rows, n_x) each.
-
-        B is (n_rows, n_X, n_t) (time dependent) or (n_X, n_rows); the values at the stencil
-        nodes are picked once for all weight sets.
-        """
-        out = [0.0] * len(weights)
-        for k4 in range(4):
-            if time_dependent:
-                Bk = B[:, i_st + k4, nn].transpose(1, 0, 2)  # (n_t, n_rows, n_x)
-            else:
-                Bk = B[i_st + k4].transpose(0, 2, 1)
-            for m, w in enumerate(weights):
-                out[m] = out[m] + w[..., k4][:, None, :] * Bk
-        return out
-
-    for j0 in range(0, gy.size, rows_per_block):
+    def block(j0):
         yb = gy[j0:j0 + rows_per_block]
-        D = np.zeros((yb.size, nX, n_q), dtype=complex)
+        nb = yb.size
+        # spectra of the displacement (rows 0..nb-1) and of its time derivative at fixed X
+        # (rows nb..2nb-1): W[row, q, m] = sum_s c_s,q ubar(X_m - wheel_x[s], |y_row - y_s|; omega_q)
+        W = np.zeros((2 * nb, n_half, nX), dtype=complex)
+        Dq = np.zeros((nb, nX))  # the static loads' field (q = 0)
         for k, yt in enumerate(tracks):
-            U = _moving_frame(table, band, v, X_ext, np.abs(yb - yt), n_q)
+            U = _moving_frame(table, band, v, X_ext, np.abs(yb - yt), n_q, threads=1)
             for s in np.nonzero(track_of == k)[0]:
-                D += U[:, offs[s]:offs[s] + nX, :] * C[s][None, None, :]
-        # quasi-static part (q = 0): steady in the moving frame, d/dt = -V d/dX
-        Bq = np.ascontiguousarray(D[:, :, 0].real.T)  # (n_X, n_rows)
-        uq, vq = gather(Bq, (w_st, wd), False)
-        vq *= -v
-        # dynamic part: the harmonics q >= 1 summed by one inverse FFT per (X, row) node;
-        # d/dt = (i omega at fixed X) - V d/dX
-        W = np.zeros((yb.size, nX, n_half), dtype=complex)
-        W[:, :, :n_q] = D * scale
-        Bd = scipy_fft.irfft(W, n=n_t, axis=2, workers=-1)  # (n_rows, n_X, n_t)
-        W[:, :, :n_q] *= i_omega
-        Bt = scipy_fft.irfft(W, n=n_t, axis=2, workers=-1)
-        ud, dud = gather(Bd, (w_st, wd), True)
-        vd = gather(Bt, (w_st,), True)[0] - v * dud
-        sl = slice(j0, j0 + yb.size)
-        disp_qs[:, sl] = uq
-        vel_qs[:, sl] = vq
-        disp[:, sl] = uq + ud
-        vel[:, sl] = vq + vd
+                Us = U[:, :, offs[s]:offs[s] + nX]
+                W[:nb, :n_q] += Us * (C[s] * scale)[:, None]
+                Dq += Us[:, 0].real * C[s, 0].real
+            del U
+        np.multiply(W[:nb, :n_q], i_omega, out=W[nb:, :n_q])
+        B = scipy_fft.irfft(W, n=n_t, axis=1, workers=1).reshape(2 * nb, -1)  # (2 nb, n_t n_X)
+        del W
+        for r in range(nb):
+            j = j0 + r
+            uq = S_q @ Dq[r]
+            vq = S_qv @ Dq[r]
+            disp_qs[:, j] = uq.reshape(shape)
+            vel_qs[:, j] = vq.reshape(shape)
+            disp[:, j] = (uq + S_d @ B[r]).reshape(shape)
+            vel[:, j] = (vq + (S_d @ B[nb + r] + S_dv @ B[r])).reshape(shape)
+
+    _in_threads(block, range(0, gy.size, rows_per_block), n_thr)
     return MovingLoadField(time=t, x=gx, y=gy, displacement=disp, velocity=vel,
                            displacement_quasi_static=disp_qs, velocity_quasi_static=vel_qs,
                            speed=v, f_max=fm)
