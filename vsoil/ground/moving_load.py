@@ -389,13 +389,15 @@ class _ImpulseTable:
         nq = band.n_tau // 2 + 1
         fq = np.arange(nq) / band.t_g
         use = (fq > 0) & (fq <= band.f_stop)
-        src = (lambda r, f: layered.point_load_table(r, f, profile)) if green is None else green
-        G = np.asarray(src(rg, fq[use]), dtype=complex)
         # static value (the DC bin): Re G(0+), the mean of the limits from omega > 0 and
-        # omega < 0 (F(-omega) = conj F(omega))
+        # omega < 0 (F(-omega) = conj F(omega)); computed beside the dynamic table
         if green is None:
-            g0 = static_green(rg, profile).real
+            with ThreadPoolExecutor(1) as pool:
+                static = pool.submit(static_green, rg, profile)
+                G = np.asarray(layered.point_load_table(rg, fq[use], profile), dtype=complex)
+                g0 = static.result().real
         else:
+            G = np.asarray(green(rg, fq[use]), dtype=complex)
             g0 = np.asarray(green(rg, np.array([0.0])), dtype=complex)[:, 0].real
         Q = np.zeros((nr, nq), dtype=complex)
         Q[:, 0] = rg * g0
@@ -426,6 +428,8 @@ class _ImpulseTable:
         self.dh[:, :-1] = hf[:, 1:] - hf[:, :-1]
         self.n_tau = band.n_tau
 
+
+_DYN = np.float32
 
 #: Samples per chunk of the interpolation in :func:`_moving_frame` (a few arrays of this size
 #: stay in a core's L2 cache).
@@ -723,6 +727,36 @@ def _commensurate_step(offsets, d_max):
     return step, np.round(d / step)
 
 
+def _stencils(gx, xs, X0, dX, nX, speed):
+    """The receivers' 4-point Lagrange stencils on the moving-frame X grid, as sparse matrices.
+
+    Receiver x at time t_n sits at X = x - x_ref(t_n) (X0 + i dX, i < nX: the grid). Returns
+    S_q, S_qv (the value and -V d/dX, from the X grid: the quasi-static part, steady in the
+    moving frame) and S_d, S_dv (the same from the (time, X) grid, index n nX + i: the dynamic
+    part), each of shape (n_t n_x, n_cols), rows (time, receiver); one product serves a whole
+    row of receivers.
+    """
+    n_t = xs.size
+    pos = (gx[None, :] - xs[:, None] - X0) / dX  # (n_t, n_x)
+    i_st, w_st = lagrange4_stencil(pos, nX)
+    # weights of the derivative d/dX of the interpolant (the velocity's -V d/dX part)
+    sft = pos - (i_st + 1)
+    wd = np.stack([-(3 * sft**2 - 6 * sft + 2) / 6, (3 * sft**2 - 4 * sft - 1) / 2,
+                   -(3 * sft**2 - 2 * sft - 2) / 2, (3 * sft**2 - 1) / 6], axis=-1) / dX
+    n_rec = n_t * gx.size
+    idx = np.int32 if 4 * n_rec < 2**31 and n_t * nX < 2**31 else np.int64  # (less memory to stream)
+    ptr = np.arange(0, 4 * n_rec + 1, 4, dtype=idx)
+    col_q = (i_st[..., None] + np.arange(4)).reshape(-1).astype(idx)
+    col_d = col_q + np.repeat(np.arange(n_t, dtype=idx) * nX, 4 * gx.size)
+
+    def stencil(weights, cols, n_cols):
+        return sparse.csr_array((weights.reshape(-1), cols, ptr), shape=(n_rec, n_cols))
+
+    wv = -speed * wd  # d/dt = -V d/dX at fixed time
+    return (stencil(w_st, col_q, nX), stencil(wv, col_q, nX),
+            stencil(w_st.astype(_DYN), col_d, n_t * nX), stencil(wv.astype(_DYN), col_d, n_t * nX))
+
+
 def moving_load_field(time, contact_force, wheel_x, wheel_y, grid_x, grid_y, profile, speed, *, start_x=0.0,
                       f_max=None, r_min=CONTACT_RADIUS, green=None, green_duration=None,
                       points_per_wavelength=10.0):
@@ -804,28 +838,10 @@ def moving_load_field(time, contact_force, wheel_x, wheel_y, grid_x, grid_y, pro
     n_ext = nX + int(shift.max())
     X_ext = X[0] - (wx.min() + shift.max() * dX) + np.arange(n_ext) * dX
     r_hi = float(np.hypot(np.abs(X_ext).max() + abs(v) * band.t_g, y_far)) + 1.0
-    table = _ImpulseTable(profile, band, r_min, r_hi, green)
-    # stencil of every receiver at every time on the X grid (the same for all rows), with the
-    # weights of the derivative d/dX of the interpolant (the velocity's -V d/dX part)
-    Xq = gx[None, :] - xs[:, None]  # (n_t, n_x)
-    pos = (Xq - X[0]) / dX
-    i_st, w_st = lagrange4_stencil(pos, nX)
-    sft = pos - (i_st + 1)
-    wd = np.stack([-(3 * sft**2 - 6 * sft + 2) / 6, (3 * sft**2 - 4 * sft - 1) / 2,
-                   -(3 * sft**2 - 2 * sft - 2) / 2, (3 * sft**2 - 1) / 6], axis=-1) / dX
-    # the stencils as sparse matrices from the X grid (quasi-static part, steady in the moving
-    # frame) and from the (time, X) grid (dynamic part) to the (time, receiver) samples
-    n_rec = n_t * gx.size
-    ptr = np.arange(0, 4 * n_rec + 1, 4)
-    col_q = (i_st[..., None] + np.arange(4)).reshape(-1)
-    col_d = col_q + np.repeat(np.arange(n_t) * nX, 4 * gx.size)
-
-    def stencil(weights, cols, n_cols):
-        return sparse.csr_array((weights.reshape(-1), cols, ptr), shape=(n_rec, n_cols))
-
-    wv = -v * wd  # d/dt = -V d/dX at fixed time
-    S_q, S_qv = stencil(w_st, col_q, nX), stencil(wv, col_q, nX)
-    S_d, S_dv = stencil(w_st, col_d, n_t * nX), stencil(wv, col_d, n_t * nX)
+    with ThreadPoolExecutor(1) as pool:  # the table in a second thread, the stencils meanwhile
+        table_job = pool.submit(_ImpulseTable, profile, band, r_min, r_hi, green)
+        S_q, S_qv, S_d, S_dv = _stencils(gx, xs, X[0], dX, nX, v)
+        table = table_job.result()
     disp = np.empty((n_t, gy.size, gx.size))
     vel = np.empty_like(disp)
     disp_qs = np.empty_like(disp)
@@ -835,6 +851,7 @@ def moving_load_field(time, contact_force, wheel_x, wheel_y, grid_x, grid_y, pro
     i_omega = (2j * np.pi * np.arange(n_q) / T)[:, None]
     n_half = n_t // 2 + 1
     offs = (shift.max() - shift).astype(int)  # index of X[m] - wheel_x[s] on X_ext is m + offs[s]
+    Cs = (C * scale)[:, :, None]  # one-sided amplitudes of the dynamic forces (q = 0 is zero)
     n_thr = _workers()
     # rows per block: the spectra and histories of a block, 2 x rows x n_t x n_X doubles,
     # about 50 MB; at least one block per thread
@@ -846,13 +863,15 @@ def moving_load_field(time, contact_force, wheel_x, wheel_y, grid_x, grid_y, pro
         nb = yb.size
         # spectra of the displacement (rows 0..nb-1) and of its time derivative at fixed X
         # (rows nb..2nb-1): W[row, q, m] = sum_s c_s,q ubar(X_m - wheel_x[s], |y_row - y_s|; omega_q)
-        W = np.zeros((2 * nb, n_half, nX), dtype=complex)
+        W = np.zeros((2 * nb, n_half, nX), dtype=np.result_type(_DYN, 1j))
         Dq = np.zeros((nb, nX))  # the static loads' field (q = 0)
+        tmp = np.empty((nb, n_q, nX), dtype=complex)
         for k, yt in enumerate(tracks):
             U = _moving_frame(table, band, v, X_ext, np.abs(yb - yt), n_q, threads=1)
             for s in np.nonzero(track_of == k)[0]:
                 Us = U[:, :, offs[s]:offs[s] + nX]
-                W[:nb, :n_q] += Us * (C[s] * scale)[:, None]
+                np.multiply(Us, Cs[s], out=tmp)
+                W[:nb, :n_q] += tmp
                 Dq += Us[:, 0].real * C[s, 0].real
             del U
         np.multiply(W[:nb, :n_q], i_omega, out=W[nb:, :n_q])
