@@ -14,6 +14,7 @@ import pytest
 from vsoil import assessment
 from vsoil.ground import farfield as ff
 from vsoil.ground import layered as lay
+from vsoil.ground import moving_field
 from vsoil.ground import moving_load as ml
 from vsoil.ground.soil import rayleigh_speed
 
@@ -250,7 +251,7 @@ def test_threads_do_not_change_the_field(monkeypatch):
             np.array([2.0, 5.0, 9.0, 13.0, 20.0]), ELASTIC, 4.0)
     out = []
     for n in (1, 3):
-        monkeypatch.setattr(ml, "_workers", lambda n=n: n)
+        monkeypatch.setattr(moving_field, "_workers", lambda n=n: n)
         out.append(ml.moving_load_field(*args, start_x=-10.0, f_max=8.0))
     for name in ("displacement", "velocity"):
         assert np.array_equal(getattr(out[0], name), getattr(out[1], name)), name

@@ -22,6 +22,11 @@ module             holds
 ``passage_map``    the 2-D wayside map of a real passage: a polyline path with turns, a finite
                    passage, a speed profile, buildings with DIN 4150-3 and ISO 2631-2 values
 ``moving_load``    moving loads on the layered half-space: Doppler, quasi-static part, PPV screening
+                   (re-exports the three below)
+``moving_green``   the moving-frame Green's function by convolution of the impulse response, the
+                   speed check, the static settlement
+``moving_kspace``  the moving-frame Green's function by the frequency-wavenumber integral (reference)
+``moving_field``   the field of a machine's moving contacts on a receiver grid, PPV and DIN 4150
 =================  ==================================================================================
 
 Physics only: numpy and scipy, SI units, no I/O (docs/design.md).
