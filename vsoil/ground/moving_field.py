@@ -268,7 +268,7 @@ def moving_load_field(time, contact_force, wheel_x, wheel_y, grid_x, grid_y, pro
     i_omega = (2j * np.pi * np.arange(n_q) / T)[:, None]
     n_half = n_t // 2 + 1
     offs = (shift.max() - shift).astype(int)  # index of X[m] - wheel_x[s] on X_ext is m + offs[s]
-    Cs = (C * scale)[:, :, None]  # one-sided amplitudes of the dynamic forces (q = 0 is zero)
+    Cs = (C * scale)[:, :, None].astype(np.result_type(_DYN, 1j))  # dynamic amplitudes (q = 0: zero)
     n_thr = _workers()
     # rows per block: the spectra and histories of a block, 2 x rows x n_t x n_X doubles,
     # about 50 MB; at least one block per thread
@@ -282,14 +282,15 @@ def moving_load_field(time, contact_force, wheel_x, wheel_y, grid_x, grid_y, pro
         # (rows nb..2nb-1): W[row, q, m] = sum_s c_s,q ubar(X_m - wheel_x[s], |y_row - y_s|; omega_q)
         W = np.zeros((2 * nb, n_half, nX), dtype=np.result_type(_DYN, 1j))
         Dq = np.zeros((nb, nX))  # the static loads' field (q = 0)
-        tmp = np.empty((nb, n_q, nX), dtype=complex)
+        tmp = np.empty((nb, n_q, nX), dtype=W.dtype)
         for k, yt in enumerate(tracks):
             U = _moving_frame(table, band, v, X_ext, np.abs(yb - yt), n_q, threads=1)
             for s in np.nonzero(track_of == k)[0]:
-                Us = U[:, :, offs[s]:offs[s] + nX]
-                np.multiply(Us, Cs[s], out=tmp)
+                Dq += U[:, 0, offs[s]:offs[s] + nX].real * C[s, 0].real
+            U = U.astype(W.dtype)  # the dynamic part in the precision of its histories
+            for s in np.nonzero(track_of == k)[0]:
+                np.multiply(U[:, :, offs[s]:offs[s] + nX], Cs[s], out=tmp)
                 W[:nb, :n_q] += tmp
-                Dq += Us[:, 0].real * C[s, 0].real
             del U
         np.multiply(W[:nb, :n_q], i_omega, out=W[nb:, :n_q])
         B = scipy_fft.irfft(W, n=n_t, axis=1, workers=1).reshape(2 * nb, -1)  # (2 nb, n_t n_X)
