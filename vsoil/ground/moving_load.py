@@ -44,7 +44,7 @@ One name for the moving loads, in three modules by topic (every name imports fro
 :mod:`vsoil.ground.moving_green`               the moving-frame Green's function by convolution of the
                                                impulse response (the fast path), the speed check, the
                                                static settlement
-:mod:`vsoil.ground.moving_kspace`          the same by the frequency-wavenumber integral (reference)
+:mod:`vsoil.ground.moving_kspace`              the same by the frequency-wavenumber integral (reference)
 :mod:`vsoil.ground.moving_field`               the field of a machine's contacts on a receiver grid, its
                                                PPV and DIN 4150 screening
 =============================================  =============================================================
