@@ -5,7 +5,8 @@ its own per-pair wavenumber paths, identical layers against Lamb's solution, the
 moving-frame convolution against the frequency-wavenumber integral at the Doppler-shifted
 frequencies (an independent method), the quasi-static part against the static settlement,
 the Doppler frequencies ahead and behind, the reciprocity of moving loads, the velocity
-against the time derivative of the displacement.
+against the time derivative of the displacement; and the fast path against a frozen copy of the
+code before its speed-up (tests/_frozen_moving_load.py), on any number of threads.
 """
 
 import numpy as np
