@@ -270,8 +270,8 @@ def moving_load_field(time, contact_force, wheel_x, wheel_y, grid_x, grid_y, pro
     offs = (shift.max() - shift).astype(int)  # index of X[m] - wheel_x[s] on X_ext is m + offs[s]
     Cs = (C * scale)[:, :, None].astype(np.result_type(_DYN, 1j))  # dynamic amplitudes (q = 0: zero)
     n_thr = _workers()
-    # rows per block: the spectra and histories of a block, 2 x rows x n_t x n_X doubles,
-    # about 50 MB; at least one block per thread
+    # rows per block: the spectra and histories of a block, 2 x rows x n_t x n_X values of
+    # _DYN, about 24 MB each in single precision; at least one block per thread
     rows_per_block = max(1, min(int(3e6 // (n_t * nX)), -(-gy.size // n_thr)))
     shape = (n_t, gx.size)
 
