@@ -92,7 +92,10 @@ def test_a_failed_fundamental_search_is_retried_per_frequency(monkeypatch):
             raise DispersionError("failed to find root for fundamental mode")
         return real(periods, *args)
 
-    monkeypatch.setattr(inv, "_curve_km", flaky)
+    from vsoil.survey import layered_dispersion
+
+    monkeypatch.setattr(layered_dispersion, "_curve_km", flaky)  # the forward model
+    monkeypatch.setattr(inv, "_curve_km", flaky)  # the inversion's misfit
     c = site.phase_velocity(f)
     assert np.isnan(c[f > 50]).all()
     assert np.allclose(c[f < 50], expect[f < 50], rtol=1e-6, atol=0)
