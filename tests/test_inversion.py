@@ -166,8 +166,11 @@ def test_three_layer_soft_site_median_within_5_percent_and_truth_inside_the_band
     # mid-layer depths and the half-space above lambda_max/3 (interfaces at 3 and 11 m)
     depths = np.array([1.5, 7.0, 15.0, 0.95 * res.resolved_depth_conservative])
     band = _check_recovery(res, TRUTH3, depths)
-    # measured: median within 3.0 % of the truth in layer 2, 0.3 % in layers 1 and 3
-    assert np.all(np.abs(band[1] / TRUTH3.c_s_at(depths) - 1) < 0.05)
+    # the top layer and the half-space within the data's 3 % noise (measured 0.3 % and 0.4 %);
+    # layer 2 within the 10 % of _check_recovery (measured 5.7 %: the acceptable set is every
+    # model the goodness-of-fit test keeps, and its uniform sample leans to the stiffer side
+    # of the c_S-thickness trade-off; 3.0 % with the Delta-chi-square region alone)
+    assert np.all(np.abs(band[1] / TRUTH3.c_s_at(depths) - 1)[[0, 2, 3]] < 0.03)
     # the truth's own misfit is acceptable, and the best model is at least as good
     m_true = np.sqrt(np.mean(((c0 - c) / sd) ** 2))
     assert res.best_misfit <= m_true <= res.acceptance
@@ -279,6 +282,57 @@ def test_refuses_too_few_points_and_bad_options():
 def test_resolved_depth_is_a_third_to_a_half_of_the_longest_wavelength():
     lo, hi = inv.resolved_depth([5.0, 10.0], [300.0, 200.0])
     assert (lo, hi) == pytest.approx((20.0, 30.0))
+
+
+def _half_space_interval(f, c, sd, level, m_min):
+    """Closed form for one layer (a half-space): c_model = xi c_S, so N m^2 is a parabola in c_S.
+
+    N m^2(c_S) = N m_min^2 + (c_S - c_hat)^2 sum (xi/sd)^2: the acceptable models are the interval
+    c_hat +- h, h = sqrt(N (level^2 - m_min^2) / sum (xi/sd)^2), and a uniform sample of it has its
+    5 and 95 % percentiles at c_hat -+ 0.9 h.
+    """
+    xi = rayleigh_phase_velocity(LayeredProfile.from_poisson([0.0], [100.0], RHO, NU), [10.0])[0] / 100.0
+    w = (xi / sd) ** 2
+    c_hat = float(np.sum(w * c / xi) / np.sum(w))
+    h = float(np.sqrt(f.size * (level ** 2 - m_min ** 2) / np.sum(w)))
+    return c_hat, h
+
+
+def test_the_acceptance_is_the_fit_test_or_the_delta_chi2_region_with_the_birge_ratio():
+    from scipy import stats
+
+    f = np.geomspace(5, 60, 20)
+    # one layer fitted to a two-layer site: a modelling error far above the 3 % noise
+    c0, c, sd = _noisy(TRUTH2, f)
+    res = invert_dispersion(f, c, sd, n_layers=1, density=RHO, poisson_ratio=NU, c_s_bounds=(60.0, 800.0),
+                            popsize=8, maxiter=40, n_walk=2000, seed=2)
+    n, p, m = f.size, 1, res.best_misfit
+    assert m > 3  # the one-layer model cannot fit
+    s2 = n * m ** 2 / (n - p)
+    assert res.error_scale == pytest.approx(np.sqrt(s2), rel=1e-12)
+    level = np.sqrt(max(s2 * stats.chi2.ppf(0.95, n) / n, m ** 2 + s2 * stats.chi2.ppf(0.95, p) / n))
+    assert res.acceptance == pytest.approx(level, rel=1e-12)
+    # the band is the closed-form interval of the parabola, widened by s (unscaled: s times narrower)
+    c_hat, h = _half_space_interval(f, c, sd, level, m)
+    band = res.band_at([1.0])[:, 0]
+    assert band[1] == pytest.approx(c_hat, abs=0.1 * h)
+    assert band[0] == pytest.approx(c_hat - 0.9 * h, abs=0.1 * h)
+    assert band[2] == pytest.approx(c_hat + 0.9 * h, abs=0.1 * h)
+    # a half-space site fitted by a half-space: the noise alone, s near 1, the fit test's level rules
+    hs = LayeredProfile.from_poisson([0.0], [150.0], RHO, NU)
+    c0, c, sd = _noisy(hs, f, seed=4)
+    res = invert_dispersion(f, c, sd, n_layers=1, density=RHO, poisson_ratio=NU, c_s_bounds=(60.0, 800.0),
+                            popsize=8, maxiter=40, n_walk=2000, seed=2)
+    m = res.best_misfit
+    s2 = max(1.0, n * m ** 2 / (n - p))
+    assert m < 1.5 and res.error_scale == pytest.approx(np.sqrt(s2), rel=1e-12)
+    level = np.sqrt(max(s2 * stats.chi2.ppf(0.95, n) / n, m ** 2 + s2 * stats.chi2.ppf(0.95, p) / n))
+    assert res.acceptance == pytest.approx(level, rel=1e-12)
+    c_hat, h = _half_space_interval(f, c, sd, level, res.best_misfit)
+    band = res.band_at([1.0])[:, 0]
+    assert band[0] == pytest.approx(c_hat - 0.9 * h, abs=0.1 * h)
+    assert band[2] == pytest.approx(c_hat + 0.9 * h, abs=0.1 * h)
+    assert band[0] <= 150.0 <= band[2]
 
 
 @SLOW

@@ -108,6 +108,11 @@ class InversionResult:
     passed : bool
         Whether the chosen count's best misfit passes the chi-square test
         :math:`N m_\\mathrm{min}^2\\le\\chi^2_{N-p}(0.95)` (``n_layers="auto"``).
+    error_scale : float
+        Birge ratio :math:`s=\\max(1, N m_\\mathrm{min}^2/(N-p))^{1/2}` by which the
+        acceptance scaled the data's standard deviations: above 1 the best model misfits
+        by more than the data's noise, and the excess is taken as modelling error
+        (:mod:`vsoil.survey.inversion`, "Search") [-].
     """
 
     f: np.ndarray
@@ -139,6 +144,7 @@ class InversionResult:
     layer_counts: tuple = ()
     pooled_counts: tuple = ()
     passed: bool = True
+    error_scale: float = 1.0
 
     @property
     def n_layers(self):

@@ -50,14 +50,27 @@ generations finds the global minimum of the normally dispersive 3-layer tests (9
 with the walk, on a loaded 2-core machine; docs/inversion.md); no
 local polish is run (the misfit has mode-jump edges, and every model the search
 evaluated is kept instead). Every evaluated model is recorded; the ensemble is the
-set with :math:`m\le m_\mathrm{acc}`. By default (``acceptance="chi2"``)
+set with :math:`m\le m_\mathrm{acc}`. By default (``acceptance="chi2"``) a model is
+acceptable where either of two chi-square statements holds for it, with :math:`N` data,
+:math:`p=2n-1` parameters and confidence :math:`q` (0.95):
 
-.. math:: m_\mathrm{acc}^2 = m_\mathrm{min}^2 + \chi^2_{p}(q)/N ,
+.. math:: N m^2 \le s^2\,\chi^2_{N}(q) \quad\text{or}\quad
+          N m^2 \le N m_\mathrm{min}^2 + s^2\,\chi^2_{p}(q),
+          \qquad s^2 = \max\Bigl(1,\ \frac{N m_\mathrm{min}^2}{N-p}\Bigr).
 
-the :math:`\Delta\chi^2` region of confidence :math:`q` (0.95) for :math:`p=2n-1`
-parameters (Press et al. [5]_, §15.6): with meaningful :math:`\sigma` it holds the
-true model with probability :math:`\approx q` in the linearised approximation. A
-number instead is an absolute level (e.g. 1: within the error bars [1]_).
+The first is the goodness-of-fit test of one model (Parker [6]_, ch. 2: the models
+the data cannot reject; with meaningful :math:`\sigma` the true model's :math:`N m^2`
+follows :math:`\chi^2_N`, so it passes with probability :math:`q` without any
+linearisation); the second the :math:`\Delta\chi^2` region of the parameters around the
+best model (Press et al. [5]_, §15.6), which is the larger one where the best model
+fits worse than the data's noise. :math:`s` is the Birge ratio: where the best model
+misfits by more than its degrees of freedom allow, the misfit is read as modelling
+error (an assumed Poisson's ratio, a leaky mode that a normal-mode code cannot
+follow, too few layers) of the size of the residuals, and every :math:`\sigma` is
+scaled by :math:`s` (as the Particle Data Group scales the errors of inconsistent
+measurements): the bands widen with the misfit instead of staying confident
+(``error_scale`` on the result). A number instead is an absolute level (e.g. 1:
+within the error bars [1]_).
 
 Sampling the acceptable region. The models a differential evolution evaluates crowd
 around its optimum, so percentiles over them understate the spread of the acceptable
@@ -102,6 +115,8 @@ References
    (2021), https://github.com/keurfonluu/disba ; R. B. Herrmann, "Computer Programs
    in Seismology", Saint Louis University (surf96).
 .. [5] W. H. Press et al., *Numerical Recipes*, 3rd ed., Cambridge 2007, §15.6.
+.. [6] R. L. Parker, *Geophysical Inverse Theory*, Princeton University Press 1994, ch. 2
+   (the acceptable models of a misfit criterion).
 """
 
 from __future__ import annotations
@@ -339,6 +354,21 @@ def _invert_auto(f, c, sd, labels, counts, kw):
     return chosen
 
 
+def _acceptance_level(m_min, n_data, n_par, acceptance, confidence):
+    """Acceptance misfit level and Birge ratio s of the ensemble (module docstring, "Search").
+
+    ``acceptance="chi2"``: the larger of the goodness-of-fit level sqrt(s^2 chi2_N(q) / N) and the
+    Delta-chi-square level sqrt(m_min^2 + s^2 chi2_p(q) / N), s^2 = max(1, N m_min^2 / (N - p));
+    a number: that level (at least m_min), s = 1.
+    """
+    if acceptance != "chi2":
+        return max(float(acceptance), m_min), 1.0
+    scale2 = max(1.0, n_data * m_min ** 2 / (n_data - n_par))
+    fit = scale2 * float(stats.chi2.ppf(confidence, n_data)) / n_data
+    region = m_min ** 2 + scale2 * float(stats.chi2.ppf(confidence, n_par)) / n_data
+    return math.sqrt(max(fit, region)), math.sqrt(scale2)
+
+
 def _invert_fixed(f, c, sd, labels, n_layers, *, density, poisson_ratio, c_p, c_s_bounds, thickness_bounds,
                   velocity, acceptance, confidence, popsize, maxiter, tol, n_walk, seed, depth_max, n_depth):
     """:func:`invert_dispersion` for one layer count (inputs checked there)."""
@@ -438,16 +468,14 @@ def _invert_fixed(f, c, sd, labels, n_layers, *, density, poisson_ratio, c_p, c_
                                     constraints=constraints, updating="immediate", workers=1)
 
     def level_of(m_min):
-        if acceptance == "chi2":
-            return math.sqrt(m_min ** 2 + float(stats.chi2.ppf(confidence, n_par)) / f.size)
-        return max(float(acceptance), m_min)
+        return _acceptance_level(m_min, f.size, n_par, acceptance, confidence)[0]
 
     level = level_of(min(records_m))
     walk = _uniform_walk(objective, records_x, records_m, level, bounds, velocity == "increasing", n,
                          int(n_walk), rng)
     xs = np.array(records_x)
     ms = np.array(records_m)
-    level = level_of(float(ms.min()))
+    level, scale = _acceptance_level(float(ms.min()), f.size, n_par, acceptance, confidence)
     keep = np.nonzero(ms <= level)[0]
     keep = keep[np.argsort(ms[keep], kind="stable")]
     thick = np.zeros((keep.size, n))
@@ -484,5 +512,5 @@ def _invert_fixed(f, c, sd, labels, n_layers, *, density, poisson_ratio, c_p, c_
         band_thickness=band_h, band_c_s=band_cs,
         lambda_min=lam_min, lambda_max=lam_max,
         resolved_depth=res_opt, resolved_depth_conservative=res_cons, n_evaluated=int(ms.size),
-        velocity=velocity, seed=seed, data_mode=labels.copy(), prior_c_s=prior)
+        velocity=velocity, seed=seed, data_mode=labels.copy(), prior_c_s=prior, error_scale=scale)
 
