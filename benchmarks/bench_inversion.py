@@ -77,7 +77,7 @@ def stage():
     """Wall time of the layered site's survey stage (records to profile ensemble)."""
     from pathlib import Path
 
-    from vsoil.study.config import load_study
+    from vsoil.study.validation import load_study
     from vsoil.study.survey import survey_stage
 
     site = Path(__file__).resolve().parents[1] / "config" / "sites" / "layered.yaml"
