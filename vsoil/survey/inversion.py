@@ -46,7 +46,7 @@ bounded parameter box, with the monotonicity as a linear constraint. It was chos
 over evodcinv (whose CPSO comes from a further package, stochopy) because it needs
 nothing beyond scipy, is seeded and deterministic (one worker, ``rng=seed``),
 honours linear constraints without penalties, and with 75 members x <= 100
-generations finds the global minimum of the normally dispersive 3-layer tests (9-21 s
+generations finds the global minimum of the normally dispersive 3-layer tests (2-6 s
 with the walk, on a loaded 2-core machine; docs/inversion.md); no
 local polish is run (the misfit has mode-jump edges, and every model the search
 evaluated is kept instead). Every evaluated model is recorded; the ensemble is the
@@ -226,9 +226,11 @@ def invert_dispersion(f, c, sd, *, n_layers, density, poisson_ratio=None, c_p=No
         a spurious ridge below makes k too large, a missed mode too small), fitted by the
         nearest of the model's modes 1 to k + 1.
     acceptance : {"chi2"} or float, optional
-        ``"chi2"``: accept :math:`m^2\le m_\mathrm{min}^2+\chi^2_p(q)/N` (module
-        docstring); a float: accept :math:`m\le` that level (at least the best model
-        is always kept) [-].
+        ``"chi2"``: accept every model the goodness-of-fit test keeps,
+        :math:`N m^2\le s^2\chi^2_N(q)`, or the :math:`\Delta\chi^2` region holds,
+        :math:`N m^2\le N m_\mathrm{min}^2+s^2\chi^2_p(q)`, with :math:`s` the Birge
+        ratio (module docstring); a float: accept :math:`m\le` that level (at least the
+        best model is always kept) [-].
     confidence : float, optional
         Confidence :math:`q` of the ``"chi2"`` rule, in (0, 1) [-].
     popsize : int
