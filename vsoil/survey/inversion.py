@@ -46,18 +46,31 @@ bounded parameter box, with the monotonicity as a linear constraint. It was chos
 over evodcinv (whose CPSO comes from a further package, stochopy) because it needs
 nothing beyond scipy, is seeded and deterministic (one worker, ``rng=seed``),
 honours linear constraints without penalties, and with 75 members x <= 100
-generations finds the global minimum of the normally dispersive 3-layer tests (9-21 s
+generations finds the global minimum of the normally dispersive 3-layer tests (2-6 s
 with the walk, on a loaded 2-core machine; docs/inversion.md); no
 local polish is run (the misfit has mode-jump edges, and every model the search
 evaluated is kept instead). Every evaluated model is recorded; the ensemble is the
-set with :math:`m\le m_\mathrm{acc}`. By default (``acceptance="chi2"``)
+set with :math:`m\le m_\mathrm{acc}`. By default (``acceptance="chi2"``) a model is
+acceptable where either of two chi-square statements holds for it, with :math:`N` data,
+:math:`p=2n-1` parameters and confidence :math:`q` (0.95):
 
-.. math:: m_\mathrm{acc}^2 = m_\mathrm{min}^2 + \chi^2_{p}(q)/N ,
+.. math:: N m^2 \le s^2\,\chi^2_{N}(q) \quad\text{or}\quad
+          N m^2 \le N m_\mathrm{min}^2 + s^2\,\chi^2_{p}(q),
+          \qquad s^2 = \max\Bigl(1,\ \frac{N m_\mathrm{min}^2}{N-p}\Bigr).
 
-the :math:`\Delta\chi^2` region of confidence :math:`q` (0.95) for :math:`p=2n-1`
-parameters (Press et al. [5]_, §15.6): with meaningful :math:`\sigma` it holds the
-true model with probability :math:`\approx q` in the linearised approximation. A
-number instead is an absolute level (e.g. 1: within the error bars [1]_).
+The first is the goodness-of-fit test of one model (Parker [6]_, ch. 2: the models
+the data cannot reject; with meaningful :math:`\sigma` the true model's :math:`N m^2`
+follows :math:`\chi^2_N`, so it passes with probability :math:`q` without any
+linearisation); the second the :math:`\Delta\chi^2` region of the parameters around the
+best model (Press et al. [5]_, §15.6), which is the larger one where the best model
+fits worse than the data's noise. :math:`s` is the Birge ratio: where the best model
+misfits by more than its degrees of freedom allow, the misfit is read as modelling
+error (an assumed Poisson's ratio, a leaky mode that a normal-mode code cannot
+follow, too few layers) of the size of the residuals, and every :math:`\sigma` is
+scaled by :math:`s` (as the Particle Data Group scales the errors of inconsistent
+measurements): the bands widen with the misfit instead of staying confident
+(``error_scale`` on the result). A number instead is an absolute level (e.g. 1:
+within the error bars [1]_).
 
 Sampling the acceptable region. The models a differential evolution evaluates crowd
 around its optimum, so percentiles over them understate the spread of the acceptable
@@ -73,6 +86,10 @@ region is an ellipsoid of radius :math:`\sqrt{\chi^2_p(q)}` standard errors, and
 5-95 % range of a uniform sample of it spans about :math:`\pm2` standard errors of
 each parameter for :math:`p=5`.) The ensemble returned holds every evaluated model
 with :math:`m\le m_\mathrm{acc}`, from the search and the walk.
+
+Where it is. The layered site and its forward model are
+:mod:`vsoil.survey.layered_dispersion`, the result and the walk of the bands
+:mod:`vsoil.survey.ensemble`; this module is the search, and gathers their names.
 
 Depth of investigation. A Rayleigh wave of wavelength :math:`\lambda=c/f` senses
 the top :math:`\approx\lambda/3`-:math:`\lambda/2`; Foti et al. [2]_ take the
@@ -98,18 +115,24 @@ References
    (2021), https://github.com/keurfonluu/disba ; R. B. Herrmann, "Computer Programs
    in Seismology", Saint Louis University (surf96).
 .. [5] W. H. Press et al., *Numerical Recipes*, 3rd ed., Cambridge 2007, §15.6.
+.. [6] R. L. Parker, *Geophysical Inverse Theory*, Princeton University Press 1994, ch. 2
+   (the acceptable models of a misfit criterion).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 
 import numpy as np
 from scipy import optimize, stats
 
-from vsoil.checks import finite, positive, positive_scalar, series
+from vsoil.checks import positive, positive_scalar, series
 from vsoil.checks import poisson_ratio as _check_nu
+from vsoil.survey.ensemble import *  # noqa: F401,F403  (public names of the parts, before the split one module)
+from vsoil.survey.ensemble import InversionResult, _band, _uniform_walk, _widened
+from vsoil.survey.layered_dispersion import *  # noqa: F401,F403
+from vsoil.survey.layered_dispersion import (_G_CM3, _KM, DC_FRACTION, RESOLVED_DEPTH_FRACTIONS, LayeredProfile,
+                                             _curve_km, _disba, _layer_array, rayleigh_phase_velocity)
 from vsoil.survey.sasw import p_to_s_ratio
 
 __all__ = ["LayeredProfile", "rayleigh_phase_velocity", "InversionResult", "invert_dispersion",
@@ -118,427 +141,6 @@ __all__ = ["LayeredProfile", "rayleigh_phase_velocity", "InversionResult", "inve
 #: Residual, in standard deviations, charged at a frequency where the model has no
 #: root of the requested mode [-].
 MISSING_RESIDUAL = 100.0
-#: disba's root-search step in phase velocity, as a fraction of the model's slowest c_S
-#: [-] (disba's default 5 m/s suits crustal speeds; soft soil needs a finer step not to
-#: step over two close roots). The root is then refined to 1e-6 relative; on the 3-layer
-#: test site a step of 0.04 % of c_S gives the same curve within 1.4e-6.
-DC_FRACTION = 0.01
-#: Percentiles of the c_S-depth band [%].
-PERCENTILES = (5.0, 50.0, 95.0)
-#: Resolved depth as a fraction of the longest wavelength: (conservative, optimistic), Foti et al. (2018).
-RESOLVED_DEPTH_FRACTIONS = (1.0 / 3.0, 1.0 / 2.0)
-_KM = 1.0e-3  # m -> km, m/s -> km/s
-_G_CM3 = 1.0e-3  # kg/m^3 -> g/cm^3
-
-
-# --------------------------------------------------------------------------- model
-def _layer_array(name, value, n):
-    arr = np.asarray(value, dtype=float)
-    if arr.ndim == 0:
-        arr = np.full(n, float(arr))
-    if arr.shape != (n,):
-        raise ValueError(f"{name} must be a scalar or have one value per layer ({n}), got shape {arr.shape}")
-    return arr
-
-
-@dataclass(frozen=True, eq=False)
-class LayeredProfile:
-    """Horizontally layered elastic site: layers over a half-space.
-
-    Parameters
-    ----------
-    thickness : array_like
-        Thickness of each layer, top first; the last entry is the half-space and must
-        be 0 (or inf) [m].
-    c_s : array_like
-        S-wave speed :term:`c_S` of each layer [m/s].
-    c_p : array_like
-        P-wave speed :term:`c_P` of each layer, with :math:`c_P\\ge\\sqrt2\\,c_S`
-        (Poisson's ratio >= 0) [m/s].
-    rho : array_like
-        Density :term:`rho` of each layer [kg/m^3].
-    """
-
-    thickness: np.ndarray
-    c_s: np.ndarray
-    c_p: np.ndarray
-    rho: np.ndarray
-
-    def __post_init__(self):
-        h = np.atleast_1d(np.asarray(self.thickness, dtype=float))
-        if h.ndim != 1 or h.size == 0:
-            raise ValueError(f"thickness must be a non-empty 1-D array, got shape {h.shape}")
-        n = h.size
-        if not (h[-1] == 0.0 or h[-1] == np.inf):
-            raise ValueError(f"the last layer is the half-space: its thickness must be 0 (or inf), got {h[-1]!r}")
-        h = h.copy()
-        h[-1] = 0.0
-        if n > 1:
-            positive("thickness (layers above the half-space)", h[:-1])
-        c_s = positive("c_s", _layer_array("c_s", self.c_s, n))
-        c_p = positive("c_p", _layer_array("c_p", self.c_p, n))
-        rho = positive("rho", _layer_array("rho", self.rho, n))
-        if np.any(c_p < math.sqrt(2.0) * c_s * (1.0 - 1e-12)):
-            raise ValueError(f"c_p/c_s = {c_p / c_s} < sqrt(2) implies a negative Poisson's ratio")
-        for name, arr in (("thickness", h), ("c_s", c_s), ("c_p", c_p), ("rho", rho)):
-            arr.setflags(write=False)
-            object.__setattr__(self, name, arr)
-
-    @classmethod
-    def from_poisson(cls, thickness, c_s, rho, poisson_ratio):
-        """Build a profile whose c_P follows from c_S and Poisson's ratio.
-
-        Parameters
-        ----------
-        thickness : array_like
-            Layer thicknesses, last 0 for the half-space [m].
-        c_s : array_like
-            S-wave speed of each layer [m/s].
-        rho : array_like
-            Density, a scalar or one per layer [kg/m^3].
-        poisson_ratio : float or array_like
-            Poisson's ratio :term:`nu`, a scalar or one per layer, in [0, 0.5) [-].
-
-        Returns
-        -------
-        LayeredProfile
-            The profile, :math:`c_P=c_S\\sqrt{2(1-\\nu)/(1-2\\nu)}`.
-        """
-        n = np.atleast_1d(np.asarray(thickness, dtype=float)).size
-        nu = _layer_array("poisson_ratio", poisson_ratio, n)
-        for v in nu:
-            _check_nu(v)
-        c_s = _layer_array("c_s", c_s, n)
-        return cls(thickness, c_s, c_s * p_to_s_ratio(nu), rho)
-
-    @property
-    def n_layers(self):
-        """Number of layers, the half-space included."""
-        return int(self.thickness.size)
-
-    @property
-    def interfaces(self):
-        """Depths of the layer boundaries below the surface [m], one fewer than layers."""
-        return np.cumsum(self.thickness[:-1])
-
-    @property
-    def poisson_ratio(self):
-        """Poisson's ratio of each layer, eq (3) [-]."""
-        r2 = (self.c_p / self.c_s) ** 2
-        return (r2 - 2.0) / (2.0 * (r2 - 1.0))
-
-    def c_s_at(self, z):
-        """Evaluate the S-wave speed at depths (a boundary belongs to the layer below).
-
-        Parameters
-        ----------
-        z : array_like
-            Depths below the surface, >= 0 [m].
-
-        Returns
-        -------
-        numpy.ndarray
-            S-wave speed at ``z`` [m/s].
-        """
-        z = finite("z", z, minimum=0.0)
-        return self.c_s[np.searchsorted(self.interfaces, z, side="right")]
-
-    def phase_velocity(self, f, *, mode=0):
-        """Compute the Rayleigh phase velocity of this profile (:func:`rayleigh_phase_velocity`).
-
-        Parameters
-        ----------
-        f : array_like
-            Frequencies > 0 [Hz].
-        mode : int, optional
-            Mode number, 0 for the fundamental.
-
-        Returns
-        -------
-        numpy.ndarray
-            Phase velocity, nan where the mode does not exist [m/s].
-        """
-        return rayleigh_phase_velocity(self, f, mode=mode)
-
-
-# --------------------------------------------------------------------------- forward
-def _disba():
-    # imported here: disba loads matplotlib.pyplot and numba loads yaml (module docstring)
-    from disba import DispersionError, PhaseDispersion
-    return PhaseDispersion, DispersionError
-
-
-def _curve_km(periods, h_km, vp_km, vs_km, rho_g, mode, dc):
-    """disba phase velocity [km/s] at ascending ``periods``; nan where the mode is absent.
-
-    Raises disba's DispersionError when the fundamental-mode search fails.
-    """
-    PhaseDispersion, _ = _disba()
-    pd = PhaseDispersion(h_km, vp_km, vs_km, rho_g, dc=dc)
-    cd = pd(periods, mode=mode, wave="rayleigh")
-    out = np.full(periods.size, np.nan)
-    if cd.period.size:
-        out[np.searchsorted(periods, cd.period)] = cd.velocity
-    return out
-
-
-def _frequencies(f):
-    f = positive("f", series("f", f, promote_scalar=True))
-    if np.unique(f).size != f.size:
-        raise ValueError("f must not repeat a frequency")
-    return f
-
-
-def rayleigh_phase_velocity(profile, f, *, mode=0):
-    """Compute the Rayleigh-wave phase velocity of a layered half-space with disba.
-
-    Parameters
-    ----------
-    profile : LayeredProfile
-        The site.
-    f : array_like
-        Frequencies > 0, any order, no repeats [Hz].
-    mode : int, optional
-        Mode number: 0 the fundamental, 1 the first higher mode, ...
-
-    Returns
-    -------
-    numpy.ndarray
-        Phase velocity at ``f`` (same order), nan where the mode does not exist (below
-        a higher mode's cut-off, or where disba's root search fails) [m/s].
-
-    Raises
-    ------
-    ValueError
-        If ``f`` is not a finite positive series or ``mode`` not an integer >= 0.
-    """
-    if not isinstance(profile, LayeredProfile):
-        raise ValueError(f"profile must be a LayeredProfile, got {type(profile).__name__}")
-    f = _frequencies(f)
-    if isinstance(mode, bool) or not isinstance(mode, (int, np.integer)) or mode < 0:
-        raise ValueError(f"mode must be an integer >= 0, got {mode!r}")
-    order = np.argsort(-f)  # ascending period
-    periods = 1.0 / f[order]
-    args = (profile.thickness * _KM, profile.c_p * _KM, profile.c_s * _KM, profile.rho * _G_CM3)
-    dc = DC_FRACTION * float(profile.c_s.min()) * _KM
-    _, DispersionError = _disba()
-    try:
-        c_sorted = _curve_km(periods, *args, int(mode), dc)
-    except DispersionError:
-        # the fundamental search failed somewhere: retry frequency by frequency
-        c_sorted = np.full(periods.size, np.nan)
-        for i, t in enumerate(periods):
-            try:
-                c_sorted[i] = _curve_km(np.array([t]), *args, int(mode), dc)[0]
-            except DispersionError:
-                pass
-    out = np.empty(f.size)
-    out[order] = c_sorted / _KM
-    return out
-
-
-def resolved_depth(f, c):
-    """Compute the depth range resolved by a dispersion curve, lambda_max/3 to lambda_max/2.
-
-    Parameters
-    ----------
-    f : array_like
-        Frequencies [Hz].
-    c : array_like
-        Phase velocities at ``f`` [m/s].
-
-    Returns
-    -------
-    conservative : float
-        :math:`\\lambda_\\mathrm{max}/3` (Foti et al. 2018) [m].
-    optimistic : float
-        :math:`\\lambda_\\mathrm{max}/2` [m].
-    """
-    f = positive("f", series("f", f))
-    c = positive("c", series("c", c))
-    lam_max = float(np.max(c / f))
-    return RESOLVED_DEPTH_FRACTIONS[0] * lam_max, RESOLVED_DEPTH_FRACTIONS[1] * lam_max
-
-
-# --------------------------------------------------------------------------- inversion
-@dataclass(eq=False)
-class InversionResult:
-    """Ensemble of layered profiles that fit a dispersion curve (:func:`invert_dispersion`).
-
-    Parameters
-    ----------
-    f : numpy.ndarray
-        Frequencies of the data [Hz].
-    c : numpy.ndarray
-        Observed phase velocities [m/s].
-    sd : numpy.ndarray
-        Their standard deviations [m/s].
-    mode : int
-        Rayleigh mode the data were fitted as (0 the fundamental).
-    thickness : numpy.ndarray
-        Layer thicknesses of the accepted models, shape (n_models, n_layers), last
-        column 0 (half-space) [m].
-    c_s : numpy.ndarray
-        S-wave speeds of the accepted models, shape (n_models, n_layers) [m/s].
-    c_p : numpy.ndarray
-        P-wave speeds of the accepted models, shape (n_models, n_layers) [m/s].
-    rho : numpy.ndarray
-        Densities, shape (n_layers,) [kg/m^3].
-    misfit : numpy.ndarray
-        Misfit of each accepted model, ascending [-].
-    acceptance : float
-        Misfit level below which a model was accepted [-].
-    best : LayeredProfile
-        The model of least misfit.
-    c_best : numpy.ndarray
-        Phase velocity of ``best`` at ``f`` [m/s].
-    depth : numpy.ndarray
-        Depth grid of the bands [m].
-    c_s_band : numpy.ndarray
-        Percentiles :data:`PERCENTILES` of c_S at ``depth`` over the uniform sample of
-        the acceptable region (``band_thickness``, ``band_c_s``), widened to ``prior_c_s``
-        below the resolved depth, shape (3, n_depth) [m/s].
-    band_thickness : numpy.ndarray
-        Layer thicknesses of the states of the uniform walk the bands are taken over
-        (repeats included; the accepted models when there was no walk) [m].
-    band_c_s : numpy.ndarray
-        Their S-wave speeds [m/s].
-    lambda_min : float
-        Shortest wavelength of the data [m].
-    lambda_max : float
-        Longest wavelength of the data [m].
-    resolved_depth : float
-        :math:`\\lambda_\\mathrm{max}/2`, the optimistic depth of investigation [m].
-    resolved_depth_conservative : float
-        :math:`\\lambda_\\mathrm{max}/3` [m].
-    n_evaluated : int
-        Number of models the search evaluated.
-    velocity : str
-        ``"increasing"`` or ``"free"``, the prior on c_S with depth.
-    seed : int
-        Seed of the search.
-    percentiles : tuple of float
-        Percentiles of the rows of ``c_s_band`` [%].
-    data_mode : numpy.ndarray of int
-        Mode label of each data point (0 the fundamental; k >= 1 fitted by the nearest
-        of the model's modes 1 to k + 1).
-    prior_c_s : tuple of float
-        ``(lo, hi)`` of the c_S bounds: below the resolved depth the band widens to it
-        (from :math:`\\lambda_\\mathrm{max}/3` to :math:`\\lambda_\\mathrm{max}/2`, linearly) [m/s].
-    layer_counts : tuple
-        ``(n_layers, best misfit)`` of every count ``n_layers="auto"`` tried.
-    pooled_counts : tuple
-        The layer counts whose acceptable models the bands are taken over (with
-        ``n_layers="auto"``, the chosen count and the next where it passes the chi-square
-        test; the ensemble arrays hold the chosen count).
-    passed : bool
-        Whether the chosen count's best misfit passes the chi-square test
-        :math:`N m_\\mathrm{min}^2\\le\\chi^2_{N-p}(0.95)` (``n_layers="auto"``).
-    """
-
-    f: np.ndarray
-    c: np.ndarray
-    sd: np.ndarray
-    mode: int
-    thickness: np.ndarray
-    c_s: np.ndarray
-    c_p: np.ndarray
-    rho: np.ndarray
-    misfit: np.ndarray
-    acceptance: float
-    best: LayeredProfile
-    c_best: np.ndarray
-    depth: np.ndarray
-    c_s_band: np.ndarray
-    band_thickness: np.ndarray
-    band_c_s: np.ndarray
-    lambda_min: float
-    lambda_max: float
-    resolved_depth: float
-    resolved_depth_conservative: float
-    n_evaluated: int
-    velocity: str
-    seed: int
-    percentiles: tuple = field(default=PERCENTILES)
-    data_mode: np.ndarray | None = None
-    prior_c_s: tuple = (0.0, math.inf)
-    layer_counts: tuple = ()
-    pooled_counts: tuple = ()
-    passed: bool = True
-
-    @property
-    def n_layers(self):
-        """Number of layers of the ensemble, the half-space included."""
-        return int(self.c_s.shape[1])
-
-    def resolved(self, z):
-        """Tell whether depths lie above the conservative resolved depth lambda_max/3.
-
-        Parameters
-        ----------
-        z : array_like
-            Depths [m].
-
-        Returns
-        -------
-        numpy.ndarray of bool
-            True where ``z`` <= :attr:`resolved_depth_conservative`.
-        """
-        return np.atleast_1d(finite("z", z, minimum=0.0)) <= self.resolved_depth_conservative
-
-    @property
-    def best_misfit(self):
-        """Misfit of the best model [-]."""
-        return float(self.misfit[0])
-
-    @property
-    def size(self):
-        """Number of accepted models."""
-        return int(self.misfit.size)
-
-    def profile(self, i):
-        """Return accepted model ``i`` (0 is the best) as a profile.
-
-        Parameters
-        ----------
-        i : int
-            Index into the ensemble, sorted by misfit.
-
-        Returns
-        -------
-        LayeredProfile
-            The model.
-        """
-        return LayeredProfile(self.thickness[i], self.c_s[i], self.c_p[i], self.rho)
-
-    def band_at(self, z):
-        """Compute the c_S percentiles of the ensemble at given depths.
-
-        Parameters
-        ----------
-        z : array_like
-            Depths [m].
-
-        Returns
-        -------
-        numpy.ndarray
-            Percentiles of c_S, shape (3, len(z)) [m/s].
-        """
-        z = np.atleast_1d(finite("z", z, minimum=0.0))
-        return _widened(_band(self.band_thickness, self.band_c_s, z), z, self.resolved_depth_conservative,
-                        self.resolved_depth, self.prior_c_s)
-
-
-def _c_s_grid(thickness, c_s, z):
-    """c_S of every model at every depth, shape (n_models, n_z)."""
-    tops = np.zeros_like(thickness)
-    tops[:, 1:] = np.cumsum(thickness[:, :-1], axis=1)
-    idx = np.sum(z[None, None, :] >= tops[:, :, None], axis=1) - 1
-    return np.take_along_axis(c_s, idx, axis=1)
-
-
-def _band(thickness, c_s, z):
-    return np.percentile(_c_s_grid(thickness, c_s, z), PERCENTILES, axis=0)
 
 
 def _bounds(name, value, n, default):
@@ -553,56 +155,6 @@ def _bounds(name, value, n, default):
     if np.any(b[:, 0] > b[:, 1]):
         raise ValueError(f"{name} need lo <= hi, got {b.tolist()}")
     return b
-
-
-#: Number of walkers of the uniform walk over the acceptable region.
-WALKERS = 8
-#: Fraction of the walk's evaluations spent adapting its step (burn-in, states discarded).
-BURN_IN = 0.2
-
-
-def _uniform_walk(objective, records_x, records_m, level, bounds, increasing, n, n_eval, rng):
-    """Record indices of the states of random walkers uniform over {m <= level}, after burn-in."""
-    if n_eval == 0:
-        return np.zeros(0, dtype=int)
-    ms = np.asarray(records_m)
-    xs = np.asarray(records_x)
-    inside = np.nonzero(ms <= level)[0]
-    k = min(WALKERS, inside.size)
-    cur = rng.choice(inside, size=k, replace=False)
-    cur_x = xs[cur].copy()
-    width = bounds[:, 1] - bounds[:, 0]
-    # steps shaped by the covariance of the accepted models (the region is elongated
-    # along the c_S-thickness trade-offs), regularised by a small fraction of the box
-    cov = np.cov(xs[inside], rowvar=False) if inside.size > xs.shape[1] else np.zeros((width.size,) * 2)
-    chol = np.linalg.cholesky(np.atleast_2d(cov) + np.diag((1e-3 * width) ** 2))
-    step = np.full(k, 0.5)
-    tried = np.zeros(k)
-    taken = np.zeros(k)
-    states = []
-    evals = 0
-    n_burn = int(BURN_IN * n_eval)
-    for _ in range(50 * n_eval):  # proposals outside the bounds or the prior cost no evaluation
-        w = len(states) % k
-        prop = cur_x[w] + step[w] * (chol @ rng.standard_normal(width.size))
-        if (np.all(prop >= bounds[:, 0]) and np.all(prop <= bounds[:, 1])
-                and not (increasing and np.any(np.diff(prop[:n]) < 0))):
-            m = objective(prop)
-            evals += 1
-            tried[w] += 1
-            if m <= level:
-                cur[w] = len(records_m) - 1
-                cur_x[w] = prop
-                taken[w] += 1
-        states.append(cur[w] if evals > n_burn else -1)
-        if evals <= n_burn and tried[w] >= 10:  # adapt towards 25-50 % acceptance
-            rate = taken[w] / tried[w]
-            step[w] *= 1.5 if rate > 0.5 else (1 / 1.5 if rate < 0.25 else 1.0)
-            tried[w] = taken[w] = 0.0
-        if evals >= n_eval:
-            break
-    states = np.array(states, dtype=int)
-    return states[states >= 0]
 
 
 #: Most layers (the half-space included) ``n_layers="auto"`` tries.
@@ -674,9 +226,11 @@ def invert_dispersion(f, c, sd, *, n_layers, density, poisson_ratio=None, c_p=No
         a spurious ridge below makes k too large, a missed mode too small), fitted by the
         nearest of the model's modes 1 to k + 1.
     acceptance : {"chi2"} or float, optional
-        ``"chi2"``: accept :math:`m^2\le m_\mathrm{min}^2+\chi^2_p(q)/N` (module
-        docstring); a float: accept :math:`m\le` that level (at least the best model
-        is always kept) [-].
+        ``"chi2"``: accept every model the goodness-of-fit test keeps,
+        :math:`N m^2\le s^2\chi^2_N(q)`, or the :math:`\Delta\chi^2` region holds,
+        :math:`N m^2\le N m_\mathrm{min}^2+s^2\chi^2_p(q)`, with :math:`s` the Birge
+        ratio (module docstring); a float: accept :math:`m\le` that level (at least the
+        best model is always kept) [-].
     confidence : float, optional
         Confidence :math:`q` of the ``"chi2"`` rule, in (0, 1) [-].
     popsize : int
@@ -802,6 +356,21 @@ def _invert_auto(f, c, sd, labels, counts, kw):
     return chosen
 
 
+def _acceptance_level(m_min, n_data, n_par, acceptance, confidence):
+    """Acceptance misfit level and Birge ratio s of the ensemble (module docstring, "Search").
+
+    ``acceptance="chi2"``: the larger of the goodness-of-fit level sqrt(s^2 chi2_N(q) / N) and the
+    Delta-chi-square level sqrt(m_min^2 + s^2 chi2_p(q) / N), s^2 = max(1, N m_min^2 / (N - p));
+    a number: that level (at least m_min), s = 1.
+    """
+    if acceptance != "chi2":
+        return max(float(acceptance), m_min), 1.0
+    scale2 = max(1.0, n_data * m_min ** 2 / (n_data - n_par))
+    fit = scale2 * float(stats.chi2.ppf(confidence, n_data)) / n_data
+    region = m_min ** 2 + scale2 * float(stats.chi2.ppf(confidence, n_par)) / n_data
+    return math.sqrt(max(fit, region)), math.sqrt(scale2)
+
+
 def _invert_fixed(f, c, sd, labels, n_layers, *, density, poisson_ratio, c_p, c_s_bounds, thickness_bounds,
                   velocity, acceptance, confidence, popsize, maxiter, tol, n_walk, seed, depth_max, n_depth):
     """:func:`invert_dispersion` for one layer count (inputs checked there)."""
@@ -901,16 +470,14 @@ def _invert_fixed(f, c, sd, labels, n_layers, *, density, poisson_ratio, c_p, c_
                                     constraints=constraints, updating="immediate", workers=1)
 
     def level_of(m_min):
-        if acceptance == "chi2":
-            return math.sqrt(m_min ** 2 + float(stats.chi2.ppf(confidence, n_par)) / f.size)
-        return max(float(acceptance), m_min)
+        return _acceptance_level(m_min, f.size, n_par, acceptance, confidence)[0]
 
     level = level_of(min(records_m))
     walk = _uniform_walk(objective, records_x, records_m, level, bounds, velocity == "increasing", n,
                          int(n_walk), rng)
     xs = np.array(records_x)
     ms = np.array(records_m)
-    level = level_of(float(ms.min()))
+    level, scale = _acceptance_level(float(ms.min()), f.size, n_par, acceptance, confidence)
     keep = np.nonzero(ms <= level)[0]
     keep = keep[np.argsort(ms[keep], kind="stable")]
     thick = np.zeros((keep.size, n))
@@ -947,13 +514,5 @@ def _invert_fixed(f, c, sd, labels, n_layers, *, density, poisson_ratio, c_p, c_
         band_thickness=band_h, band_c_s=band_cs,
         lambda_min=lam_min, lambda_max=lam_max,
         resolved_depth=res_opt, resolved_depth_conservative=res_cons, n_evaluated=int(ms.size),
-        velocity=velocity, seed=seed, data_mode=labels.copy(), prior_c_s=prior)
+        velocity=velocity, seed=seed, data_mode=labels.copy(), prior_c_s=prior, error_scale=scale)
 
-
-def _widened(band, z, z_cons, z_opt, prior):
-    """The band widened to the prior c_S range below the resolved depth (linearly from z_cons to z_opt)."""
-    w = np.clip((np.asarray(z, float) - z_cons) / max(z_opt - z_cons, 1e-12), 0.0, 1.0)
-    out = np.array(band, dtype=float)
-    out[0] = (1 - w) * out[0] + w * np.minimum(out[0], prior[0])
-    out[-1] = (1 - w) * out[-1] + w * np.maximum(out[-1], prior[1])
-    return out
