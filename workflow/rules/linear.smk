@@ -1,5 +1,18 @@
-# Stage 1 (soil characterization, eqs 1-9), stage 3 (linear solve, eqs 10-33) and stage 5
-# (wayside maps, Section 4) of a quarter-car case: one job.
+# A quarter-car case's job: stage 1 (soil characterization, eqs 1-9), stage 3 (linear solve,
+# eqs 10-33) and stage 5 (wayside maps, Section 4), then, for the cases that have them, stage 2
+# (rheology fits from the soil tests, App. A-C), stage 4 (the non-linear solve, eqs 36-46, with
+# Fig. 12 and the grid study) and stage 6 (the time-domain passage with its rerun recording and
+# screenshot, and the multi-pass rut curve): one job, one process (workflow/scripts/stages.py).
+#
+# The trade: a job's interpreter and imports (numpy, SciPy, xarray, matplotlib, rerun: 1-3 s of
+# CPU) are paid once per case instead of once per stage, and the figures, passages and claims of
+# the other cases are untouched when one case changes (each case is its own job, and a site study
+# with many cases reruns only the cases whose block changed). The price is within a case: a change
+# of any part of its block (its `passage:` block, say) or of the code of any of its stages reruns
+# all of the case's stages (its linear solve, ~1 s, with the passage, the longest one). A rule's
+# outputs are fixed patterns, so the cases are grouped by the optional stages they run
+# (stages.smk: case_kinds), one rule per group present in the study: `linear` for the cases with
+# none, `linear_rheology_nonlinear_passage_multipass` for the paper's REF-CLAY, ...
 
 
 include: "stages.smk"
@@ -24,23 +37,25 @@ rule characterize:
         "../scripts/characterize.py"
 
 
-rule linear:
-    input:
-        code=stage_code("characterize.py", "linear.py", "wayside.py"),
-    output:
-        soil=f"{RESULTS}/{{case}}/soil.nc",
-        linear=f"{RESULTS}/{{case}}/linear.nc",
-        wayside=f"{RESULTS}/{{case}}/wayside.nc",
-    wildcard_constraints:
-        case=cases_pattern(LINEAR_CASES),
-    params:
-        stages=linear_stages,
-    priority: 6
-    log:
-        f"logs/{NAME}/{{case}}/characterize.log",
-        f"logs/{NAME}/{{case}}/linear.log",
-        f"logs/{NAME}/{{case}}/wayside.log",
-    conda:
-        "../envs/vsoil.yaml"
-    script:
-        "../scripts/stages.py"
+for _extras, _cases in case_kinds().items():
+
+    rule:
+        name:
+            case_rule_name(_extras)
+        input:
+            tests=rheology_test_files,
+            code=stage_code(*case_scripts(_extras)),
+        output:
+            **case_outputs(_extras),
+        wildcard_constraints:
+            case=cases_pattern(_cases),
+        params:
+            stages=case_stages,
+        # the passages are the longest jobs: first
+        priority: 10 if "passage" in _extras else 6
+        log:
+            *case_logs(_extras),
+        conda:
+            "../envs/vsoil.yaml"
+        script:
+            "../scripts/stages.py"

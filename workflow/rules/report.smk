@@ -2,15 +2,20 @@
 
 
 # One job draws the study's figures: those of `figures:` (paper Figs 4-8; two per case in a site
-# study), the wayside figures (PPV map, attenuation) of every quarter-car case and the rheology
-# figures (Fig. A3, Euler convergence, the fits): a figure takes a fraction of a second, a job's
-# interpreter and imports a few seconds. Three stage scripts, one process (stages.py).
+# study), the wayside figures (PPV map, attenuation) of every quarter-car case, the rheology
+# figures (Fig. A3, Euler convergence, the fits) and the passage and multi-pass figures: a figure
+# takes a fraction of a second, a job's interpreter and imports a few seconds. Four stage scripts,
+# one process (stages.py). The trade: a change of one case redraws every figure (a few seconds),
+# and the figures wait for the last case's job, the passages included.
 rule figure:
     input:
         data=expand(f"{RESULTS}/{{case}}/linear.nc", case=figure_cases()),
         wayside=expand(f"{RESULTS}/{{case}}/wayside.nc", case=LINEAR_CASES),
         rheology=sorted({f"{RESULTS}/{case}/rheology.nc" for case, _ in RHEOLOGY_FIGURES}),
-        code=stage_code("figure.py", "wayside_figure.py", "rheology_figure.py"),
+        passage=expand(f"{RESULTS}/{{case}}/passage.nc", case=PASSAGE_CASES),
+        multipass=expand(f"{RESULTS}/{{case}}/multipass.nc", case=MULTIPASS_CASES),
+        code=stage_code("figure.py", "wayside_figure.py", "rheology_figure.py",
+                        *(["passage_figure.py"] if PASSAGE_CASES else [])),
     output:
         [
             report(
@@ -39,12 +44,23 @@ rule figure:
             )
             for case, kind in RHEOLOGY_FIGURES
         ],
+        [
+            report(f"{REPORTS}/{case}/passage.png", caption="../report/passage.rst",
+                   category="Time-domain passage", subcategory=case)
+            for case in PASSAGE_CASES
+        ],
+        [
+            report(f"{REPORTS}/{case}/multipass.png", caption="../report/multipass.rst",
+                   category="Time-domain passage", subcategory=case)
+            for case in MULTIPASS_CASES
+        ],
     params:
         stages=figure_stages,
     log:
         f"logs/{NAME}/figures.log",
         f"logs/{NAME}/wayside_figure.log",
         *([f"logs/{NAME}/rheology_figure.log"] if RHEOLOGY_FIGURES else []),
+        *([f"logs/{NAME}/passage_figure.log"] if PASSAGE_CASES else []),
     conda:
         "../envs/vsoil.yaml"
     script:

@@ -21,51 +21,124 @@ def cases_pattern(cases):
 
 
 # --- the stages of each merged rule ---------------------------------------------------------
-def linear_stages(wildcards):
-    """characterize -> linear -> wayside of one case, in one job."""
-    res, logs = f"{RESULTS}/{wildcards.case}", f"logs/{NAME}/{wildcards.case}"
+#: The optional stage groups of a quarter-car case's job, in the order they run. A case's job
+#: always runs characterize -> linear -> wayside; then, for the cases that have them, the
+#: rheology fits (soil tests), the non-linear solve with Fig. 12 and the grid study, the
+#: time-domain passage with its recording and screenshot, and the multi-pass rut curve.
+CASE_EXTRAS = ("rheology", "nonlinear", "passage", "multipass")
+
+
+def case_extras(case):
+    """The optional stage groups (:data:`CASE_EXTRAS`) the quarter-car case ``case`` runs."""
+    present = {"rheology": bool(CASES[case].get("rheology_tests")), "nonlinear": case in NONLINEAR_CASES,
+               "passage": case in PASSAGE_CASES, "multipass": case in MULTIPASS_CASES}
+    return tuple(x for x in CASE_EXTRAS if present[x])
+
+
+def case_kinds():
+    """{extras: [cases]}: the quarter-car cases grouped by the stages their job runs. A rule's
+    outputs are fixed patterns, so each group present in the study is a rule of its own
+    (linear.smk): `linear` for the cases with no optional stage, `linear_<extra>_...` else."""
+    kinds = {}
+    for case in LINEAR_CASES:
+        kinds.setdefault(case_extras(case), []).append(case)
+    return kinds
+
+
+def case_rule_name(extras):
+    return "_".join(("linear",) + extras)
+
+
+def case_scripts(extras):
+    """The stage scripts of a case's job with these optional stage groups."""
+    scripts = ["characterize.py", "linear.py", "wayside.py"]
+    groups = {"rheology": ["rheology.py"], "nonlinear": ["nonlinear.py", "fig12.py", "bin_width.py"],
+              "passage": ["passage.py", "recording.py", "screenshot.py"], "multipass": ["multipass.py"]}
+    for extra in extras:
+        scripts += groups[extra]
+    return scripts
+
+
+def case_outputs(extras):
+    """The named outputs of a case's job (patterns in {case}; figures as report items)."""
+    res, rep = f"{RESULTS}/{{case}}", f"{REPORTS}/{{case}}"
+    out = {"soil": f"{res}/soil.nc", "linear": f"{res}/linear.nc", "wayside": f"{res}/wayside.nc"}
+    if "rheology" in extras:
+        out["rheology"] = f"{res}/rheology.nc"
+    if "nonlinear" in extras:
+        out["nonlinear"] = f"{res}/nonlinear.nc"
+        out["fig12"] = report(f"{rep}/fig12.png", caption="../report/fig12.rst", category="Non-linear model",
+                              subcategory="{case}")
+        out["table"] = report(f"{rep}/bin_width.csv", caption="../report/bin_width.rst",
+                              category="Non-linear model", subcategory="{case}")
+        out["figure"] = report(f"{rep}/bin_width.png", caption="../report/bin_width.rst",
+                               category="Non-linear model", subcategory="{case}")
+    if "passage" in extras:
+        out["passage"] = f"{res}/passage.nc"
+        out["recording"] = f"{res}/passage.rrd"
+        out["screenshot"] = report(f"{rep}/recording.png", caption="../report/recording.rst",
+                                   category="Time-domain passage", subcategory="{case}")
+    if "multipass" in extras:
+        out["multipass"] = f"{res}/multipass.nc"
+    return out
+
+
+def case_logs(extras):
+    """The log of every stage of a case's job, in the order of :func:`case_scripts`."""
+    names = {"characterize.py": "characterize", "linear.py": "linear", "wayside.py": "wayside",
+             "rheology.py": "rheology", "nonlinear.py": "nonlinear", "fig12.py": "fig12",
+             "bin_width.py": "bin_width", "passage.py": "passage", "recording.py": "recording",
+             "screenshot.py": "screenshot", "multipass.py": "multipass"}
+    return [f"logs/{NAME}/{{case}}/{names[s]}.log" for s in case_scripts(extras)]
+
+
+def case_stages(wildcards):
+    """The stages of one quarter-car case, in one job: characterize -> linear -> wayside, then its
+    optional groups (:func:`case_extras`): rheology; nonlinear -> Fig. 12 -> grid study;
+    passage -> recording -> screenshot; multi-pass rut curve."""
+    case = wildcards.case
+    extras = case_extras(case)
+    res, rep, logs = f"{RESULTS}/{case}", f"{REPORTS}/{case}", f"logs/{NAME}/{case}"
     params = {"case": case_json(wildcards)}
-    return [
+    rheology = rheology_output(wildcards)
+    stages = [
         stage("characterize.py", output=[f"{res}/soil.nc"], params=params, log=[f"{logs}/characterize.log"]),
         stage("linear.py", input={"soil": f"{res}/soil.nc"}, output=[f"{res}/linear.nc"], params=params,
               log=[f"{logs}/linear.log"]),
         stage("wayside.py", input={"linear": f"{res}/linear.nc"}, output=[f"{res}/wayside.nc"], params=params,
               log=[f"{logs}/wayside.log"]),
     ]
-
-
-def nonlinear_stages(wildcards):
-    """nonlinear -> Fig. 12 -> grid study of one case, in one job."""
-    res, rep, logs = (f"{RESULTS}/{wildcards.case}", f"{REPORTS}/{wildcards.case}",
-                      f"logs/{NAME}/{wildcards.case}")
-    params = {"case": case_json(wildcards)}
-    return [
-        stage("nonlinear.py", input={"linear": f"{res}/linear.nc", "rheology": rheology_output(wildcards)},
-              output=[f"{res}/nonlinear.nc"], params=params, log=[f"{logs}/nonlinear.log"]),
-        stage("fig12.py", input={"linear": f"{res}/linear.nc", "nonlinear": f"{res}/nonlinear.nc"},
-              output=[f"{rep}/fig12.png"], log=[f"{logs}/fig12.log"]),
-        stage("bin_width.py", input={"nonlinear": f"{res}/nonlinear.nc"},
-              output={"table": f"{rep}/bin_width.csv", "figure": f"{rep}/bin_width.png"}, params=params,
-              log=[f"{logs}/bin_width.log"]),
-    ]
-
-
-def passage_stages(wildcards):
-    """passage -> recording -> screenshot of one case, in one job."""
-    res, rep, logs = (f"{RESULTS}/{wildcards.case}", f"{REPORTS}/{wildcards.case}",
-                      f"logs/{NAME}/{wildcards.case}")
-    return [
-        stage("passage.py", output=[f"{res}/passage.nc"], params={"case": case_json(wildcards)},
-              log=[f"{logs}/passage.log"]),
-        stage("recording.py", input={"data": f"{res}/passage.nc"}, output=[f"{res}/passage.rrd"],
-              log=[f"{logs}/recording.log"]),
-        stage("screenshot.py", input={"recording": f"{res}/passage.rrd"}, output=[f"{rep}/recording.png"],
-              log=[f"{logs}/screenshot.log"]),
-    ]
+    if "rheology" in extras:
+        stages.append(stage("rheology.py", input={"tests": rheology_test_files(wildcards)},
+                            output=[f"{res}/rheology.nc"], params={**params, "base": CONFIG_DIR},
+                            log=[f"{logs}/rheology.log"]))
+    if "nonlinear" in extras:
+        stages += [
+            stage("nonlinear.py", input={"linear": f"{res}/linear.nc", "rheology": rheology},
+                  output=[f"{res}/nonlinear.nc"], params=params, log=[f"{logs}/nonlinear.log"]),
+            stage("fig12.py", input={"linear": f"{res}/linear.nc", "nonlinear": f"{res}/nonlinear.nc"},
+                  output=[f"{rep}/fig12.png"], log=[f"{logs}/fig12.log"]),
+            stage("bin_width.py", input={"nonlinear": f"{res}/nonlinear.nc"},
+                  output={"table": f"{rep}/bin_width.csv", "figure": f"{rep}/bin_width.png"}, params=params,
+                  log=[f"{logs}/bin_width.log"]),
+        ]
+    if "passage" in extras:
+        stages += [
+            stage("passage.py", output=[f"{res}/passage.nc"], params=params, log=[f"{logs}/passage.log"]),
+            stage("recording.py", input={"data": f"{res}/passage.nc"}, output=[f"{res}/passage.rrd"],
+                  log=[f"{logs}/recording.log"]),
+            stage("screenshot.py", input={"recording": f"{res}/passage.rrd"}, output=[f"{rep}/recording.png"],
+                  log=[f"{logs}/screenshot.log"]),
+        ]
+    if "multipass" in extras:
+        stages.append(stage("multipass.py", input={"rheology": rheology}, output=[f"{res}/multipass.nc"],
+                            params=params, log=[f"{logs}/multipass.log"]))
+    return stages
 
 
 def figure_stages(wildcards):
-    """The study's figures, the wayside figures and the rheology figures, in one job."""
+    """The study's figures, the wayside figures, the rheology figures and the passage and
+    multi-pass figures, in one job."""
     stages = [
         stage("figure.py", input={"data": expand(f"{RESULTS}/{{case}}/linear.nc", case=figure_cases())},
               output=[f"{REPORTS}/{fig}.png" for fig in figure_specs()],
@@ -82,6 +155,15 @@ def figure_stages(wildcards):
             input={"data": sorted({f"{RESULTS}/{case}/rheology.nc" for case, _ in RHEOLOGY_FIGURES})},
             output=[f"{REPORTS}/{case}/rheology_{kind}.png" for case, kind in RHEOLOGY_FIGURES],
             params={"figures": RHEOLOGY_FIGURES}, log=[f"logs/{NAME}/rheology_figure.log"]))
+    if PASSAGE_CASES:
+        stages.append(stage(
+            "passage_figure.py",
+            input={"data": expand(f"{RESULTS}/{{case}}/passage.nc", case=PASSAGE_CASES),
+                   "multipass": expand(f"{RESULTS}/{{case}}/multipass.nc", case=MULTIPASS_CASES)},
+            output={"passage": [f"{REPORTS}/{case}/passage.png" for case in PASSAGE_CASES],
+                    "multipass": [f"{REPORTS}/{case}/multipass.png" for case in MULTIPASS_CASES]},
+            params={"cases": PASSAGE_CASES, "multipass_cases": MULTIPASS_CASES},
+            log=[f"logs/{NAME}/passage_figure.log"]))
     return stages
 
 
