@@ -26,8 +26,10 @@ import stat
 import numpy as np
 
 from .._docstrings import expand_module, library
-from vsoil.survey.profile import MIN_PROFILE_SAMPLES, PROFILE_HEADER, SPACING_RTOL
 from vsoil.survey.seismic import uniform_time_step
+
+# (vsoil.survey.profile, which needs SciPy's signal module, is imported by read_profile_csv only:
+# the config validation of every snakemake run imports this module)
 
 #: Docstring entries shared by the CSV readers.
 _DOCS = library(r"""
@@ -152,9 +154,9 @@ def read_profile_csv(path):
         ...
 
     ``distance_m`` is the position along the track [m], strictly increasing with a
-    uniform step (relative tolerance :data:`SPACING_RTOL`, which covers the rounding of
-    written values); ``elevation_m`` is the surface height [m] (any datum). At least
-    :data:`MIN_PROFILE_SAMPLES` rows.
+    uniform step (relative tolerance :data:`vsoil.survey.profile.SPACING_RTOL`, which covers the
+    rounding of written values); ``elevation_m`` is the surface height [m] (any datum). At least
+    :data:`vsoil.survey.profile.MIN_PROFILE_SAMPLES` rows.
 
     {params_csv_path}
 
@@ -172,6 +174,8 @@ def read_profile_csv(path):
         a wrong header, a row without two fields, a non-numeric, NaN or inf value, too
         few rows, a non-increasing or non-uniform distance.
     """
+    from vsoil.survey.profile import MIN_PROFILE_SAMPLES, PROFILE_HEADER, SPACING_RTOL
+
     with _open_data(path) as fh:
         lines = fh.read().splitlines()
     rows = [(i, ln) for i, ln in enumerate(lines, start=1)

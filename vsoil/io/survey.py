@@ -69,8 +69,10 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from vsoil.survey.gather import ShotGather
 from .readers import data_file_problem
+
+# (vsoil.survey.gather, which needs SciPy's signal module, is imported by read_shot_gather only:
+# the config validation of every snakemake run imports this module for record_shape)
 
 #: File suffix -> ObsPy format name.
 SUFFIX_FORMATS = {".dat": "SEG2", ".sg2": "SEG2", ".seg2": "SEG2", ".sgy": "SEGY", ".segy": "SEGY", ".su": "SU"}
@@ -419,6 +421,8 @@ def read_shot_gather(path, *, fmt=None, geometry=None, prefer=None):
     dt = 1.0 / rates.pop()
     t = t0 + np.arange(data.shape[1]) * dt
     try:
+        from vsoil.survey.gather import ShotGather
+
         return ShotGather(t, data, geo["receivers"], geo["source"], Path(path).name)
     except ValueError as exc:
         raise ValueError(f"{path}: {exc}") from None

@@ -16,7 +16,6 @@ from vsoil.interaction import linear
 from vsoil.interaction import nonlinear
 from vsoil.vehicle import roughness
 from .._docstrings import expand_module
-from ..io.datasets import linear_dataset, nonlinear_dataset
 from vsoil.ground.soil import characterize
 from vsoil.vehicle.quarter_car import vehicle_from_config
 from .config import ConfigError, case_frequencies, validate_case
@@ -84,6 +83,8 @@ def linear_stage(case, *, soil=None, receptance_method="fast"):
     xarray.Dataset
         The linear dataset (:func:`vsoil.io.datasets.linear_dataset`).
     """
+    from ..io.datasets import linear_dataset  # xarray: not for the config validation, which imports this module
+
     case = validate_case(case)
     solution = linear_solution(case, soil=soil, receptance_method=receptance_method)
     return linear_dataset(solution, case, soil if soil is not None else characterize_case(case))
@@ -157,6 +158,8 @@ def nonlinear_stage(case, *, soil=None, receptance_method="fast", **options):
     case = validate_case(case)
     _rheology_of(case)
     soil = characterize_case(case) if soil is None else soil
+    from ..io.datasets import nonlinear_dataset
+
     solution = nonlinear_solution(case, soil=soil, receptance_method=receptance_method, **options)
     return nonlinear_dataset(solution, case, soil)
 

@@ -3,19 +3,27 @@
 
 # One job draws the study's figures: those of `figures:` (paper Figs 4-8; two per case in a site
 # study), the wayside figures (PPV map, attenuation) of every quarter-car case, the rheology
-# figures (Fig. A3, Euler convergence, the fits) and the passage and multi-pass figures: a figure
-# takes a fraction of a second, a job's interpreter and imports a few seconds. Four stage scripts,
-# one process (stages.py). The trade: a change of one case redraws every figure (a few seconds),
-# and the figures wait for the last case's job, the passages included.
-rule figure:
+# figures (Fig. A3, Euler convergence, the fits) and the passage and multi-pass figures; in a study
+# with `claims:` (the paper), the same job then runs the passage rows of the claims (the passages
+# over the seed spread) and builds the claims table, which checks those figures. Up to six stage
+# scripts, one process (stages.py; stages.smk: figure_stages): a figure takes a fraction of a
+# second, the claims about one, a job's interpreter and imports (matplotlib, xarray, SciPy) a few.
+# The trade: a change of one case redraws every figure and rebuilds the claims (the claims read
+# every claims case anyway); editing a figure's code reruns the passage claims (~4 s) with it; and
+# the passage claims, which need no dataset, wait for the last case's job instead of running beside
+# the case jobs (on two cores the wall time is about the same: the figures wait for the cases too).
+rule:
+    name:
+        "figure_claims" if STUDY.get("claims") else "figure"
     input:
         data=expand(f"{RESULTS}/{{case}}/linear.nc", case=figure_cases()),
         wayside=expand(f"{RESULTS}/{{case}}/wayside.nc", case=LINEAR_CASES),
         rheology=sorted({f"{RESULTS}/{case}/rheology.nc" for case, _ in RHEOLOGY_FIGURES}),
         passage=expand(f"{RESULTS}/{{case}}/passage.nc", case=PASSAGE_CASES),
         multipass=expand(f"{RESULTS}/{{case}}/multipass.nc", case=MULTIPASS_CASES),
-        code=stage_code("figure.py", "wayside_figure.py", "rheology_figure.py",
-                        *(["passage_figure.py"] if PASSAGE_CASES else [])),
+        # the claims' datasets and the figures of other jobs they check (Fig. 12)
+        claims=claims_job_inputs,
+        code=stage_code(*figure_scripts()),
     output:
         [
             report(
@@ -54,60 +62,18 @@ rule figure:
                    category="Time-domain passage", subcategory=case)
             for case in MULTIPASS_CASES
         ],
+        [f"{RESULTS}/passage_claims.json", f"{REPORTS}/claims.md"] if STUDY.get("claims") else [],
+        [report(f"{REPORTS}/claims.csv", caption="../report/claims.rst", category="Claims")]
+        if STUDY.get("claims")
+        else [],
     params:
         stages=figure_stages,
     log:
-        f"logs/{NAME}/figures.log",
-        f"logs/{NAME}/wayside_figure.log",
-        *([f"logs/{NAME}/rheology_figure.log"] if RHEOLOGY_FIGURES else []),
-        *([f"logs/{NAME}/passage_figure.log"] if PASSAGE_CASES else []),
+        *figure_logs(),
     conda:
         "../envs/vsoil.yaml"
     script:
         "../scripts/stages.py"
-
-
-# The passage rows of the claims (the seed spread, the longest part) need only the validated
-# cases: a job of its own that starts early, beside the other stages.
-rule passage_claims:
-    input:
-        code=code("passage_claims.py"),
-    output:
-        f"{RESULTS}/passage_claims.json",
-    params:
-        claims=json.dumps(STUDY.get("claims", {}), sort_keys=True),
-        cases=json.dumps(CASES, sort_keys=True),
-    priority: 5
-    log:
-        f"logs/{NAME}/passage_claims.log",
-    conda:
-        "../envs/vsoil.yaml"
-    script:
-        "../scripts/passage_claims.py"
-
-
-rule claims:
-    input:
-        data=expand(f"{RESULTS}/{{case}}/linear.nc", case=sorted(set(STUDY.get("claims", {}).values()))),
-        rheology=claims_rheology_input,
-        nonlinear=claims_nonlinear_input,
-        wayside=claims_wayside_input,
-        figures=claims_figure_inputs,
-        passage=f"{RESULTS}/passage_claims.json",
-        code=code("claims.py"),
-    output:
-        md=f"{REPORTS}/claims.md",
-        csv=report(f"{REPORTS}/claims.csv", caption="../report/claims.rst", category="Claims"),
-    params:
-        claims=json.dumps(STUDY.get("claims", {}), sort_keys=True),
-        cases=json.dumps(CASES, sort_keys=True),
-        figures=json.dumps(figure_specs(), sort_keys=True),
-    log:
-        f"logs/{NAME}/claims.log",
-    conda:
-        "../envs/vsoil.yaml"
-    script:
-        "../scripts/claims.py"
 
 
 rule provenance:

@@ -136,9 +136,41 @@ def case_stages(wildcards):
     return stages
 
 
+def figure_scripts():
+    """The stage scripts of the study's figure job (report.smk), in the order they run: the
+    figures, wayside, rheology and passage figures, then, in a study with claims, the passage
+    rows of the claims and the claims table."""
+    scripts = ["figure.py", "wayside_figure.py"]
+    scripts += ["rheology_figure.py"] if RHEOLOGY_FIGURES else []
+    scripts += ["passage_figure.py"] if PASSAGE_CASES else []
+    scripts += ["passage_claims.py", "claims.py"] if STUDY.get("claims") else []
+    return scripts
+
+
+def figure_logs():
+    """The log of every stage of the figure job, in the order of :func:`figure_scripts`."""
+    names = {"figure.py": "figures", "wayside_figure.py": "wayside_figure", "rheology_figure.py": "rheology_figure",
+             "passage_figure.py": "passage_figure", "passage_claims.py": "passage_claims", "claims.py": "claims"}
+    return [f"logs/{NAME}/{names[s]}.log" for s in figure_scripts()]
+
+
+def claims_job_inputs(wildcards):
+    """What the claims stages of the figure job read from other jobs: the claims cases' linear
+    solves and REF-CLAY's rheology, non-linear and wayside datasets and Fig. 12 (the paper figures
+    they check are drawn in the same job)."""
+    if not STUDY.get("claims"):
+        return []
+    own = {f"{REPORTS}/{fig}.png" for fig in figure_specs()} | {
+        f"{REPORTS}/{case}/rheology_{kind}.png" for case, kind in RHEOLOGY_FIGURES}
+    files = expand(f"{RESULTS}/{{case}}/linear.nc", case=sorted(set(STUDY["claims"].values())))
+    files += claims_rheology_input(wildcards) + claims_nonlinear_input(wildcards) + claims_wayside_input(wildcards)
+    files += [f for f in claims_figure_inputs(wildcards) if f not in own]
+    return sorted(set(files))
+
+
 def figure_stages(wildcards):
-    """The study's figures, the wayside figures, the rheology figures and the passage and
-    multi-pass figures, in one job."""
+    """The study's figures, the wayside, rheology, passage and multi-pass figures and, in a study
+    with claims, the passage rows of the claims and the claims table, in one job."""
     stages = [
         stage("figure.py", input={"data": expand(f"{RESULTS}/{{case}}/linear.nc", case=figure_cases())},
               output=[f"{REPORTS}/{fig}.png" for fig in figure_specs()],
@@ -164,6 +196,22 @@ def figure_stages(wildcards):
                     "multipass": [f"{REPORTS}/{case}/multipass.png" for case in MULTIPASS_CASES]},
             params={"cases": PASSAGE_CASES, "multipass_cases": MULTIPASS_CASES},
             log=[f"logs/{NAME}/passage_figure.log"]))
+    if STUDY.get("claims"):
+        claims = json.dumps(STUDY["claims"], sort_keys=True)
+        cases = json.dumps(CASES, sort_keys=True)
+        stages += [
+            stage("passage_claims.py", output=[f"{RESULTS}/passage_claims.json"],
+                  params={"claims": claims, "cases": cases}, log=[f"logs/{NAME}/passage_claims.log"]),
+            stage("claims.py",
+                  input={"data": expand(f"{RESULTS}/{{case}}/linear.nc", case=sorted(set(STUDY["claims"].values()))),
+                         "rheology": claims_rheology_input(wildcards), "nonlinear": claims_nonlinear_input(wildcards),
+                         "wayside": claims_wayside_input(wildcards), "figures": claims_figure_inputs(wildcards),
+                         "passage": f"{RESULTS}/passage_claims.json"},
+                  output={"md": f"{REPORTS}/claims.md", "csv": f"{REPORTS}/claims.csv"},
+                  params={"claims": claims, "cases": cases,
+                          "figures": json.dumps(figure_specs(), sort_keys=True)},
+                  log=[f"logs/{NAME}/claims.log"]),
+        ]
     return stages
 
 
