@@ -93,7 +93,7 @@ def _record():
     rc = resource.getrusage(resource.RUSAGE_CHILDREN)
     rec = {"rule": rule, "argv": sys.argv[:3], "wall": time.perf_counter() - _t0,
            "cpu": ru.ru_utime + ru.ru_stime, "children_cpu": rc.ru_utime + rc.ru_stime,
-           "import_cpu": _imp[0], "import_wall": _imp[1],
+           "import_cpu": _imp[0], "import_wall": _imp[1], "modules": sorted(sys.modules),
            "wildcards": dict(getattr(sm, "wildcards", {}) or {}) if sm is not None else {}}
     try:
         with open(os.path.join(os.environ["VSOIL_PROBE_DIR"], f"{os.getpid()}.json"), "w") as f:
@@ -179,7 +179,8 @@ def rule_times(workdir):
 def rule_profile(probe):
     """{rule: dict(jobs, cpu, import_cpu, kernel)} of a probed run, from the records in ``probe``.
     The scheduler's own CPU is under "(snakemake)" (its children, the jobs, are counted apart)."""
-    out = defaultdict(lambda: {"jobs": 0, "cpu": 0.0, "import_cpu": 0.0, "kernel": 0.0, "max_import": 0.0})
+    out = defaultdict(lambda: {"jobs": 0, "cpu": 0.0, "import_cpu": 0.0, "kernel": 0.0, "max_import": 0.0,
+                               "modules": set()})
     for f in sorted((Path(probe) / "records").glob("*.json")):
         try:
             rec = json.loads(f.read_text())
@@ -191,11 +192,43 @@ def rule_profile(probe):
         r["import_cpu"] += rec["import_cpu"]
         r["kernel"] += max(0.0, rec["cpu"] - rec["import_cpu"])
         r["max_import"] = max(r["max_import"], rec["import_cpu"])
+        r["modules"].update(rec.get("modules", ()))
     return dict(out)
 
 
-def print_profile(profiles):
-    """The per-rule table of CPU, imports and kernels, and the totals with the overhead ratio."""
+#: Imports every module named on stdin (one a line) in this one process and prints the CPU they took.
+UNION_IMPORTS = r"""
+import sys, time
+names = [n for n in sys.stdin.read().split() if n not in sys.modules]
+t0 = time.process_time()
+for name in names:
+    try:
+        __import__(name)
+    except BaseException:
+        pass
+print(time.process_time() - t0)
+"""
+
+
+def union_import_cpu(tree, modules, repeat=3):
+    """CPU seconds [s] one fresh Python process takes to import ``modules`` (every module any job
+    of a run had loaded, in name order), with PYTHONPATH set to ``tree``: the imports a single
+    process running every job would pay once. The smallest of ``repeat`` runs."""
+    names = "\n".join(m for m in sorted(modules) if m not in ("__main__", "__mp_main__", "sitecustomize"))
+    env = dict(os.environ, PYTHONPATH=str(tree), MPLBACKEND="Agg")
+    times = []
+    for _ in range(repeat):
+        proc = subprocess.run([sys.executable, "-c", UNION_IMPORTS], input=names, capture_output=True, text=True,
+                              env=env, timeout=300)
+        try:
+            times.append(float(proc.stdout.strip().splitlines()[-1]))
+        except (IndexError, ValueError):
+            continue
+    return min(times) if times else float("nan")
+
+
+def print_profile(profiles, trees):
+    """The per-rule table of CPU, imports and kernels, and the totals with both overhead ratios."""
     names = list(profiles)
     rules = sorted({r for p in profiles.values() for r in p}, key=lambda r: (r.startswith("("), -max(
         p.get(r, {}).get("cpu", 0.0) for p in profiles.values())))
@@ -218,9 +251,16 @@ def print_profile(profiles):
         once = kernel + max((v["max_import"] for v in jobs.values()), default=0.0)
         print(f"  {n}: {sum(v['jobs'] for v in jobs.values())} jobs, CPU of the jobs {cpu:.1f} s "
               f"(imports {imp:.1f} s, kernels {kernel:.1f} s); snakemake itself {sched:.1f} s")
-        print(f"  {'':{len(n)}}  one process (kernels + the largest job's imports once): {once:.1f} s; "
-              f"overhead ratio jobs / one process {cpu / once if once else float('nan'):.2f}, "
+        print(f"  {'':{len(n)}}  one process (kernels + the largest job's imports once): {once:.1f} s")
+        print(f"  {'':{len(n)}}  overhead ratios: jobs / one process {cpu / once if once else float('nan'):.2f}; "
               f"(jobs + snakemake) / one process {(cpu + sched) / once if once else float('nan'):.2f}")
+        union = set().union(*(v["modules"] for v in jobs.values())) if jobs else set()
+        if union:
+            u = union_import_cpu(trees[n], union)
+            print(f"  {'':{len(n)}}  (every module the jobs loaded, {len(union)}, imported in one fresh process: "
+                  f"{u:.1f} s of CPU now, against the largest job's {max(v['max_import'] for v in jobs.values()):.1f} s "
+                  f"in the run: with it, one process {kernel + u:.1f} s, ratios {cpu / (kernel + u):.2f} and "
+                  f"{(cpu + sched) / (kernel + u):.2f})")
 
 
 def result_values(workdir):
@@ -350,7 +390,7 @@ def main():
         print(f"this tree against the baseline: {'bit-equal' if not lines else f'largest relative difference {worst:.1e}'}")
         print("\n".join(lines[:60]))
     print()
-    print_profile(profiles)
+    print_profile(profiles, trees)
     print()
     here = "this tree"
     floor_wall, floor_cpu = startup_floor()

@@ -129,9 +129,12 @@ def test_code_inputs_follow_each_scripts_imports(code_inputs):
             "vsoil/vehicle/quarter_car.py", "vsoil/vehicle/roughness.py", "vsoil/study/stages.py",
             "vsoil/study/config.py", "vsoil/io/datasets/linear.py", "vsoil/study/wayside.py",
             "vsoil/ground/farfield.py"} <= code_inputs["linear"]
-    assert "vsoil/interaction/passage.py" in code_inputs["passage"]
-    # rule nonlinear solves and draws Fig. 12 and the grid study
-    assert {"vsoil/interaction/nonlinear.py", "vsoil/plots/nonlinear.py"} <= code_inputs["nonlinear"]
+    # the case with a rheology and a passage (clay) has them in its job too: the non-linear solve with
+    # Fig. 12 and the grid study, the passage, the multi-pass curve (workflow/rules/linear.smk)
+    clay = code_inputs["linear_nonlinear_passage_multipass"]
+    assert {"vsoil/interaction/passage.py", "vsoil/interaction/nonlinear.py", "vsoil/plots/nonlinear.py"} <= clay
+    # and the case without (wheel) does not track their code: editing the passage reruns clay alone
+    assert not {"vsoil/interaction/passage.py", "vsoil/plots/nonlinear.py"} & code_inputs["linear"]
     # the figures draw from the datasets: their plots, no solver
     figure = code_inputs["figure"]
     assert {"vsoil/plots/linear.py", "vsoil/plots/wayside.py", "vsoil/io/datasets/__init__.py"} <= figure
@@ -162,3 +165,46 @@ def test_lint_of_the_test_config_is_clean(tmp_path):
     run = _snakemake(tmp_path, TEST_CONFIG, "--lint")
     assert run.returncode == 0, (run.stdout + run.stderr)[-3000:]
     assert "Lints for" not in run.stdout + run.stderr
+
+
+def _full_tree_imports(path, package):
+    """The vsoil names imported anywhere in ``path``, from a walk of its whole syntax tree."""
+    import ast
+
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            names.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            mod = node.module
+            if node.level:
+                pkg = package.split(".")
+                base = ".".join(pkg[: len(pkg) - node.level + 1])
+                mod = f"{base}.{node.module}" if node.module else base
+            names.add(mod)
+            names.update(f"{mod}.{a.name}" for a in node.names)
+    return sorted(n for n in names if n == "vsoil" or n.startswith("vsoil."))
+
+
+def test_import_scan_of_the_code_inputs_matches_the_full_syntax_tree():
+    # common.smk scans only the import statements of a module (the scheduler's CPU of a clean run);
+    # it must find what a walk of the module's whole syntax tree finds, in every module it can reach
+    import re
+
+    text = (ROOT / "workflow" / "rules" / "common.smk").read_text()
+    pattern = re.search(r"^_IMPORT_LINE = .*$", text, re.M).group(0)
+    start = text.index("def _parse_imports(")
+    source = text[start:text.index("\n\n\n", start)]
+    namespace = {"re": re}
+    exec(pattern + "\n\n" + source, namespace)  # noqa: S102  (the workflow's own function)
+    scan = namespace["_parse_imports"]
+    files = [(p, ".".join(p.relative_to(ROOT).parent.parts) if p.name == "__init__.py"
+              else ".".join(p.relative_to(ROOT).with_suffix("").parts[:-1])) for p in (ROOT / "vsoil").rglob("*.py")]
+    files += [(p, "") for p in (ROOT / "workflow" / "scripts").glob("*.py")]
+    assert len(files) > 100
+    differ = {str(p.relative_to(ROOT)): (scan(p, pkg), _full_tree_imports(p, pkg)) for p, pkg in files
+              if scan(p, pkg) != _full_tree_imports(p, pkg)}
+    assert not differ, differ
+    # an import continued over lines in parentheses, with a comment holding a ")", is read in full
+    sample = ROOT / "vsoil" / "ground" / "farfield.py"
+    assert "vsoil.ground.lamb.hybrid_point_load" in scan(sample, "vsoil.ground")

@@ -30,11 +30,11 @@ import copy
 import glob
 from pathlib import Path
 
-from vsoil.survey import gather
-from vsoil.survey import profile
-from vsoil.survey import sasw
 from ..io.readers import read_geophone_csv, read_profile_csv
 from ..io.survey import SUFFIX_FORMATS, read_survey
+
+# (vsoil.survey.gather, .profile and .sasw, which need SciPy's signal module, are imported by the
+# functions that use them: the config validation of every snakemake run imports this module)
 
 
 def survey_files(file, base):
@@ -66,6 +66,8 @@ def survey_files(file, base):
 
 def _survey_records(survey, base):
     """t, records, offsets and provenance from field records (SEG-2, SEG-Y, SU) of one source position."""
+    from vsoil.survey import gather
+
     files = survey_files(survey["file"], base)
     stacks = gather.stack_by_source(read_survey(files, prefer=survey.get("geometry")))
     if len(stacks) > 1:
@@ -141,6 +143,8 @@ def resolve_case(case, base):
         kw.update({"poisson_ratio": survey["poisson_ratio"]} if "poisson_ratio" in survey else {"c_p": survey["c_p"]})
         if "noise_window" in survey:
             kw["noise_window"] = tuple(survey["noise_window"])
+        from vsoil.survey import sasw
+
         speeds = sasw.wave_speeds_from_survey(t, records, offsets, band=(survey["f_min"], survey["f_max"]), **kw)
         case["soil"].update(c_p=round(float(speeds.c_p), 6), c_s=round(float(speeds.c_s), 6))
         case.setdefault("derived", {})["soil"] = {
@@ -166,6 +170,8 @@ def resolve_case(case, base):
             survey_dispersion(case["derived"]["soil"]["survey"])
     prof = case["roughness"].pop("profile", None)
     if prof is not None:
+        from vsoil.survey import profile
+
         distance, elevation = read_profile_csv(base / prof["file"])
         omega, psd = profile.profile_psd(distance, elevation)
         dof = profile.welch_dof(distance.size)  # removes the ~4 % log-periodogram bias

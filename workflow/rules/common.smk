@@ -16,6 +16,7 @@ import functools
 import hashlib
 import json
 import os
+import re
 import sys
 from pathlib import Path
 
@@ -82,28 +83,49 @@ def _module_file(name):
     return None
 
 
+# the first line of an import statement (at any indentation: lazy imports in functions count)
+_IMPORT_LINE = re.compile(r"^[ \t]*(?:from[ \t]+[\w.]+[ \t]+import\b|import[ \t]+[\w.])", re.M)
+
+
 def _parse_imports(path, package):
-    """Dotted names of the vsoil modules imported anywhere in ``path`` (lazy imports included)."""
+    """Dotted names of the vsoil modules imported anywhere in ``path`` (lazy imports included).
+
+    Only the import statements are parsed, not the whole module (a clean run scans the ~140
+    modules the scripts reach: a full parse of each took ~0.4 s of the scheduler's CPU, this
+    ~0.03 s): every line that starts like one, with its parenthesized or backslash-continued
+    lines, comments dropped, parsed alone; a line that is no statement (prose in a docstring)
+    fails to parse and is skipped. tests/test_workflow.py checks the result against a walk of
+    each module's full syntax tree, for every vsoil module and workflow script."""
     import ast
 
+    text = path.read_text()
+    lines = text.split("\n")
     names = set()
-    todo = list(ast.parse(path.read_text(), str(path)).body)
-    while todo:  # imports are statements: walk statement bodies only, not expressions
-        node = todo.pop()
-        if isinstance(node, ast.Import):
-            names.update(a.name for a in node.names)
-        elif isinstance(node, ast.ImportFrom):
-            if node.level:
-                parts = package.split(".")
-                base = ".".join(parts[: len(parts) - node.level + 1])
-                mod = f"{base}.{node.module}" if node.module else base
-            else:
-                mod = node.module
-            names.add(mod)
-            names.update(f"{mod}.{a.name}" for a in node.names)
-        else:
-            for field in ("body", "orelse", "finalbody", "handlers", "cases"):
-                todo.extend(getattr(node, field, None) or ())
+    for first in sorted({text.count("\n", 0, m.start()) for m in _IMPORT_LINE.finditer(text)}):
+        parts, depth, i = [], 0, first
+        while i < len(lines):
+            code = lines[i].split("#", 1)[0]
+            parts.append(code)
+            depth += code.count("(") - code.count(")")
+            i += 1
+            if depth <= 0 and not code.rstrip().endswith("\\"):
+                break
+        try:
+            body = ast.parse("\n".join(parts).strip()).body
+        except SyntaxError:
+            continue
+        for node in body:
+            if isinstance(node, ast.Import):
+                names.update(a.name for a in node.names)
+            elif isinstance(node, ast.ImportFrom):
+                if node.level:
+                    pkg = package.split(".")
+                    base = ".".join(pkg[: len(pkg) - node.level + 1])
+                    mod = f"{base}.{node.module}" if node.module else base
+                else:
+                    mod = node.module
+                names.add(mod)
+                names.update(f"{mod}.{a.name}" for a in node.names)
     return sorted(n for n in names if n == "vsoil" or n.startswith("vsoil."))
 
 
