@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from vsoil.ground.moving_load import record_needed
 from vsoil.vehicle import machine as mc
 from vsoil.vehicle import tyre
 from vsoil.vehicle.quarter_car import suspension_damping, suspension_stiffness
@@ -242,8 +243,6 @@ def check_layered_passage_record(case, fail):
     fx, fy = p["field_x"], p["field_y"]
     reach = max(abs(fx[0] - p["length"]), abs(fx[1])) + max(xs) - min(xs)
     extent = float(np.hypot(reach, max(abs(fy[0]), abs(fy[1])) + half_track))
-    from vsoil.ground.moving_load import record_needed  # SciPy's fft and the layered ground: not for every config
-
     need = record_needed(extent, c_r)
     record = p["length"] / float(case["speed"])
     if record < need:
