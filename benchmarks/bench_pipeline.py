@@ -16,9 +16,17 @@ process of the run (the scheduler and each job) is started with a small ``sitecu
 on ``PYTHONPATH`` that times the imports (the outermost ``import`` statements, CPU and wall) and
 writes, at exit, the process's CPU (user + system, ``getrusage``) with the job's rule. A job's
 *kernel* seconds are its CPU less its imports (the computation, its I/O and the figure drawing:
-the part a single process running every job would still pay). The totals give the overhead
-ratio of the issue: CPU of the run / (the kernels + the imports of the costliest job paid once),
-i.e. against the same work run in one Python process.
+the part a single process running every job would still pay). The totals give the two overhead
+ratios of the issue (target: both <= 1.3), against the same work run in one Python process, i.e.
+the kernels + the imports of the costliest job paid once:
+
+* jobs / one process: the CPU of the jobs (their interpreters, imports and kernels);
+* (jobs + snakemake) / one process: with the scheduler's own CPU (its imports, the config
+  validation, the DAG, the jobs' metadata) added.
+
+A third line imports every module any job had loaded in one fresh process and gives both ratios
+with that instead of the costliest job's imports (a single process would pay each import once,
+but for all of them; measured after the run, so under the load of that moment, not the run's).
 
     python benchmarks/bench_pipeline.py                          # this tree
     python benchmarks/bench_pipeline.py --baseline /work/baseline --repeat 3
