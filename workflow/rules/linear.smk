@@ -5,11 +5,13 @@
 # screenshot, and the multi-pass rut curve): one job, one process (workflow/scripts/stages.py).
 #
 # The trade: a job's interpreter and imports (numpy, SciPy, xarray, matplotlib, rerun: 1-3 s of
-# CPU) are paid once per case instead of once per stage, and the figures, passages and claims of
-# the other cases are untouched when one case changes (each case is its own job, and a site study
-# with many cases reruns only the cases whose block changed). The price is within a case: a change
-# of any part of its block (its `passage:` block, say) or of the code of any of its stages reruns
-# all of the case's stages (its linear solve, ~1 s, with the passage, the longest one). A rule's
+# CPU) are paid once per case instead of once per stage, and the other cases' jobs are untouched
+# when one case changes (each case is its own job: a site study with many cases reruns only the
+# cases whose block changed, and the study's figure job, which reads them all). The price is
+# within a case: a change of any part of its block (its `passage:` block, say) or of the code of
+# any of its stages reruns all of the case's stages (its linear solve, ~1 s, with the passage, the
+# longest one); and a stage that fails fails the case's job: Snakemake removes all of its outputs,
+# those of the stages that had finished too, and the rerun starts again from the soil. A rule's
 # outputs are fixed patterns, so the cases are grouped by the optional stages they run
 # (stages.smk: case_kinds), one rule per group present in the study: `linear` for the cases with
 # none, `linear_rheology_nonlinear_passage_multipass` for the paper's REF-CLAY, ...

@@ -46,6 +46,7 @@ def case_kinds():
 
 
 def case_rule_name(extras):
+    """The name of the rule of the cases with these optional stage groups."""
     return "_".join(("linear",) + extras)
 
 
