@@ -139,7 +139,7 @@ def machine_wayside_map(ds, *, title=""):
     return fig
 
 
-def operator_sweep(pressure, payload, speed, sinkage, a_w, ppv, *, distance, rut=None, title=""):
+def operator_sweep(pressure, payload, speed, sinkage, a_w, ppv, *, distance, rut=None, bands=None, title=""):
     """Plot the operator's trade-off against inflation pressure: rut or sinkage, a_w and PPV, a line per load and speed.
 
     Parameters
@@ -162,6 +162,10 @@ def operator_sweep(pressure, payload, speed, sinkage, a_w, ppv, *, distance, rut
     rut : array_like, optional
         Rut depth after the machine, shape (n_p, n_l, n_v) [m] (the time-domain passage);
         without it the first panel is the frequency-domain z_rms.
+    bands : mapping, optional
+        5 / 50 / 95 % bands over a survey's profiles, each of shape (3, n_p, n_l, n_v):
+        ``"a_w"`` [m/s^2], ``"ppv"`` [m/s] and ``"sinkage"`` (worst wheel's z_rms) [m],
+        shaded between 5 and 95 % around each line (the rut has no band: nominal only).
     {title_figure}
     """
     p = np.asarray(pressure, float) * 1e-5
@@ -175,12 +179,20 @@ def operator_sweep(pressure, payload, speed, sinkage, a_w, ppv, *, distance, rut
         label = "rut depth after the machine [mm]"
     panels = ((first, label), (np.asarray(a_w, float), "a_w at the driver's seat [m/s^2]"),
               (np.asarray(ppv, float) * 1e3, f"PPV at {distance:g} m [mm/s]"))
+    bands = bands or {}
+    shaded = ((None if rut is not None else bands.get("sinkage"), 1e3), (bands.get("a_w"), 1.0),
+              (bands.get("ppv"), 1e3))
     styles = ("-", "--", ":", "-.")
-    for ax, (values, ylabel) in zip(axes, panels):
+    for ax, (values, ylabel), (band, scale) in zip(axes, panels, shaded):
         for j, m in enumerate(payload):
             for k, v in enumerate(speed):
                 ax.plot(p, values[:, j, k], marker="o", ms=3, ls=styles[k % len(styles)], color=f"C{j}",
                         label=f"payload {m:g} kg, {v * 3.6:.3g} km/h")
+                if band is not None:
+                    lo, hi = np.asarray(band, float)[[0, -1], :, j, k] * scale
+                    ax.fill_between(p, lo, hi, color=f"C{j}", alpha=0.15, lw=0)
+        if band is not None:
+            ax.set_title("shaded: 5-95 % over the survey's profiles", fontsize=8)
         ax.set_xlabel("Inflation pressure [bar]")
         ax.set_ylabel(ylabel)
         ax.grid(True, alpha=0.3)

@@ -18,7 +18,9 @@ wayside maps            ``wayside.x.points * y.points`` receivers   200 B, 1 ms 
 passage                 ``length / dx`` samples                     20 kB, 40 ms per sample
 passage field           ``field_x * field_y * frames`` values       32 B, 2 us per value
 machine wayside         rows x (3 x.points + 400) x N x wheels      0.5 us each (coherent sum)
-machine sweep           points x N x wheels                         0.15 ms each
+machine sweep           points x N x wheels                         0.15 ms each,
+                        (+ survey profiles x points x N x wheels)   + SWEEP_PROFILE_SECONDS
+                                                                    each on the profiles
 machine rut sweep       points x rut_length/dx x wheels             RUT_SECONDS each,
                                                                     + RUT_BASE_SECONDS
                                                                     per point
@@ -86,6 +88,10 @@ RECORD_SECONDS = 5e-5
 PAIR_SECONDS = 2e-6
 FORWARD_SECONDS = 5e-3
 LAYERED_BASE_SECONDS, LAYERED_POINT_SECONDS = 10.0, 0.06
+#: The operator's sweep on each of a survey case's profiles (vsoil.study.machine.machine_grid_bands), per
+#: point, solved frequency and wheel: the layered ground compliance (once per pressure and payload) and
+#: the layered PPV field (measured on the shared machine, rounded up: see docs/machine.md).
+SWEEP_PROFILE_SECONDS = 4e-3
 
 
 def _grid_points(spec):
@@ -128,8 +134,12 @@ def case_estimates(name, case):
         grid = case["machine"].get("sweep")
         if grid is not None:
             points = len(grid["inflation_pressure"]) * len(grid["payload"]) * len(grid.get("speed", [0]))
-            out.append(Estimate(f"machine sweep {name}", f"{where}.machine.sweep", 2e3 * n_f * wheels,
-                                1.5e-4 * points * n_f * wheels))
+            key, seconds = f"{where}.machine.sweep", 1.5e-4 * points * n_f * wheels
+            if case.get("derived", {}).get("soil", {}).get("survey"):  # the sweep on each profile too
+                profiles = int(case.get("layered", {}).get("profiles", 8))
+                key = f"{where}.machine.sweep ({points} points) x {where}.layered.profiles ({profiles})"
+                seconds += SWEEP_PROFILE_SECONDS * profiles * points * n_f * wheels
+            out.append(Estimate(f"machine sweep {name}", key, 2e3 * n_f * wheels, seconds))
             if "passage" in case:  # the rut after the machine, a time-domain passage per point (sweep_rut)
                 samples = float(grid["rut_length"]) / float(case["passage"]["dx"])
                 out.append(Estimate(f"machine rut sweep {name}", f"{where}.machine.sweep (points) or "

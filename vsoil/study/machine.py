@@ -30,7 +30,10 @@ survey (its nominal result) and on each of ``layered.profiles`` profiles drawn f
 distance from the path on each, with their 5 / 50 / 95 % bands. The profiles are drawn, and the
 speed checked against the slowest layer's c_R among them
 (:func:`vsoil.study.machine_case.check_profiles_speed`), before any solve; the same draw gives
-the rut band of the time-domain passage (:func:`vsoil.study.machine_passage.machine_rut_bands`).
+the rut band of the time-domain passage (:func:`vsoil.study.machine_passage.machine_rut_bands`)
+and, for a case with ``machine.sweep``, the bands of the operator's sweep
+(:func:`machine_grid_bands`: z_rms per wheel, a_w and the PPV at ``ppv_distance`` per grid
+point; the sweep's rut stays nominal only).
 
 Wayside field (:func:`machine_wayside`): the contact forces of every wheel, per uncorrelated
 input component, drive the point load (Lamb's, or the layered ground's) from each wheel's position, summed coherently
@@ -302,7 +305,7 @@ def machine_wayside(case, solution, machine, soil):
 SWEEP_PASSAGE = (-30.0, 30.0)
 
 
-def ppv_at_distance(case, solution, machine, soil, distance):
+def ppv_at_distance(case, solution, machine, soil, distance, profile=None):
     """Compute the PPV and its DIN 4150-3 screening at ``distance`` from the path, abreast of the passage centre.
 
     Parameters
@@ -317,6 +320,9 @@ def ppv_at_distance(case, solution, machine, soil, distance):
         Soil properties of the case.
     distance : float
         Receiver distance y from the path, left side (y > 0) [m].
+    profile : vsoil.ground.layered.LayeredHalfSpace, optional
+        Elastic layered profile of the field (e.g. one of a survey's ensemble); default the
+        case's ground.
 
     Returns
     -------
@@ -324,7 +330,7 @@ def ppv_at_distance(case, solution, machine, soil, distance):
         PPV [mm/s] over a :data:`SWEEP_PASSAGE` passage, its dominant frequency [Hz],
         the guide value and the ratio.
     """
-    f, amp, kw = _field_inputs(case, solution, machine, soil)
+    f, amp, kw = _field_inputs(case, solution, machine, soil, profile)
     ppv = machine_field.machine_wayside_map([0.0], [float(distance)], f, amp, speed=case["speed"],
                                             passage=SWEEP_PASSAGE, estimate_interpolation_error=False, **kw).ppv
     f_dom = _din_frequency(machine_field.machine_dominant_frequency([0.0], [float(distance)], f, amp, **kw))[0]
@@ -554,7 +560,7 @@ def sweep_rut(case):
     return lambda point, soil=None: rut_after_machine(point, length=length)["mean"]
 
 
-def machine_grid_sweep(case, soil=None, receptance_method="fast", rut=None):
+def machine_grid_sweep(case, soil=None, receptance_method="fast", rut=None, profile=None):
     """Solve a machine case at every point of ``machine.sweep``: pressure x payload x speed.
 
     Each point (:func:`_grid_point`): every tyre at the pressure (the patch from the
@@ -571,12 +577,25 @@ def machine_grid_sweep(case, soil=None, receptance_method="fast", rut=None):
     rut : callable, optional
         ``rut(point_case, soil=soil)`` -> rut depth after the machine [m]
         (:func:`sweep_rut`); None: no rut.
+    profile : vsoil.ground.layered.LayeredHalfSpace, optional
+        Elastic layered profile to sweep on instead of the case's soil (e.g. one of a survey's
+        ensemble, :func:`machine_grid_bands`): the ground compliance
+        (:func:`machine_solution` with ``profile=``) and the PPV's field
+        (:func:`ppv_at_distance` with ``profile=``) of that profile. Not with ``rut``.
 
     Returns
     -------
     MachineGrid
         The sweep's measures on the grid.
+
+    Raises
+    ------
+    ValueError
+        If both ``rut`` and ``profile`` are given (the rut's passage is the case's ground's).
     """
+    if rut is not None and profile is not None:
+        raise ValueError("machine_grid_sweep: rut and profile together are not supported: the sweep's rut "
+                         "passages run on the case's ground only (nominal), give rut=None with a profile")
     soil = characterize_case(case) if soil is None else soil
     P, L, V = _grid_axes(case)
     base, _ = machine_from_case(case)
@@ -591,15 +610,122 @@ def machine_grid_sweep(case, soil=None, receptance_method="fast", rut=None):
             for k, v in enumerate(V):
                 point = _grid_point(case, base, p, m, v)
                 sol, machine, _ = machine_solution(point, soil=soil, receptance_method=receptance_method,
-                                                   ground=ground)
+                                                   ground=ground, profile=profile)
                 ground = sol.ground
                 z[i, j, k], r[i, j, k], a_w[i, j, k] = sol.z_rms, machine.radii(), sol.a_w_driver
-                check = ppv_at_distance(point, sol, machine, soil, distance)
+                check = ppv_at_distance(point, sol, machine, soil, distance, profile=profile)
                 ppv[i, j, k], f_dom[i, j, k], ratio[i, j, k] = check.ppv * 1e-3, check.frequency, check.ratio
                 if ruts is not None:
                     ruts[i, j, k] = float(np.max(rut(point, soil=soil)))
     return MachineGrid(pressure=P, payload=L, speed=V, z_rms=z, a_w=a_w, ppv=ppv, dominant_frequency=f_dom,
                        din_ratio=ratio, contact_radius=r, distance=distance, rut=ruts)
+
+
+@dataclass(frozen=True)
+class MachineGridBands:
+    """The operator's sweep on each profile of a survey's ensemble, and its 5 / 50 / 95 % bands.
+
+    Parameters
+    ----------
+    profiles : list
+        The elastic :class:`vsoil.ground.layered.LayeredHalfSpace` profiles.
+    pressure, payload, speed : numpy.ndarray
+        The sweep's axes: inflation pressure [Pa], payload [kg], speed [m/s].
+    z_rms : numpy.ndarray
+        RMS dynamic sinkage per passage, (profile, pressure, payload, speed, wheel) [m].
+    a_w : numpy.ndarray
+        ISO 2631-1 a_w at the seat, (profile, pressure, payload, speed) [m/s^2].
+    ppv : numpy.ndarray
+        PPV at ``distance`` over a :data:`SWEEP_PASSAGE` passage, (profile, pressure,
+        payload, speed) [m/s].
+    distance : float
+        Receiver distance of the PPV [m].
+    source : str
+        Where the profiles come from.
+    percentiles : tuple of float, optional
+        Percentiles of the bands [%].
+    """
+
+    profiles: list
+    pressure: np.ndarray
+    payload: np.ndarray
+    speed: np.ndarray
+    z_rms: np.ndarray
+    a_w: np.ndarray
+    ppv: np.ndarray
+    distance: float
+    source: str
+    percentiles: tuple = (5.0, 50.0, 95.0)
+
+    def band(self, values):
+        """Return the percentiles of per-profile values over the profiles (first axis).
+
+        Parameters
+        ----------
+        values : numpy.ndarray
+            Values with the profiles on the first axis [any unit].
+
+        Returns
+        -------
+        numpy.ndarray
+            Percentiles ``percentiles`` on the first axis [unit of ``values``].
+        """
+        from .layered import profile_band
+
+        return profile_band(values, self.percentiles)
+
+
+def machine_grid_bands(case, profiles, *, soil=None, progress=None, source="the survey's profile ensemble",
+                       receptance_method="fast"):
+    """Run the operator's sweep (``machine.sweep``) on each layered profile: z_rms, a_w and PPV per point.
+
+    Per profile :func:`machine_grid_sweep` with ``profile=``: every point's ground
+    compliance and PPV field are the profile's, the compliance built once per pressure and
+    payload and reused across the speeds (as the nominal sweep). The rut of the sweep is
+    not run per profile (a time-domain passage per point per profile): it stays the nominal
+    sweep's (:func:`sweep_rut`).
+
+    Parameters
+    ----------
+    case : mapping
+        Validated machine case with ``machine.sweep``.
+    profiles : sequence of vsoil.ground.layered.LayeredHalfSpace
+        The elastic profiles (the machine stage's draw, :func:`vsoil.study.layered.case_profiles`).
+    soil : vsoil.ground.soil.SoilProperties, optional
+        The case's soil (density of the roughness and compaction); default characterized.
+    progress : callable, optional
+        Called with a short text before each profile.
+    source : str, optional
+        Where the profiles come from, recorded in the result.
+    {stage_options}
+
+    Returns
+    -------
+    MachineGridBands
+        Per-profile sweeps (bands by :meth:`MachineGridBands.band`).
+
+    Raises
+    ------
+    ValueError
+        If ``profiles`` is empty or the case has no ``machine.sweep``.
+    """
+    profiles = list(profiles)
+    if not profiles:
+        raise ValueError("machine_grid_bands needs at least one profile")
+    if "sweep" not in case["machine"]:
+        raise ValueError("machine_grid_bands needs a case with machine.sweep")
+    soil = characterize_case(case) if soil is None else soil
+    say = progress or (lambda text: None)
+    grids = []
+    for k, prof in enumerate(profiles):
+        t0 = time.perf_counter()
+        grids.append(machine_grid_sweep(case, soil=soil, receptance_method=receptance_method, profile=prof))
+        say(f"operator's sweep on profile {k + 1} of {len(profiles)} (c_S {', '.join(f'{c:.0f}' for c in prof.c_s)} "
+            f"m/s): {grids[-1].a_w.size} points in {time.perf_counter() - t0:.2f} s")
+    g = grids[0]
+    return MachineGridBands(profiles=profiles, pressure=g.pressure, payload=g.payload, speed=g.speed,
+                            z_rms=np.array([x.z_rms for x in grids]), a_w=np.array([x.a_w for x in grids]),
+                            ppv=np.array([x.ppv for x in grids]), distance=g.distance, source=source)
 
 
 def machine_stage(case, *, soil=None, receptance_method="fast", survey=None):
@@ -667,8 +793,49 @@ def machine_stage(case, *, soil=None, receptance_method="fast", survey=None):
         LOGGER.info("%d profiles of the survey's ensemble in %.3f s: a_w %.4g [%.4g, %.4g] m/s^2; PPV at %g m "
                     "%.4g [%.4g, %.4g] mm/s", len(bands.profiles), time.perf_counter() - t0, med, lo, hi,
                     bands.distances[0], 1e3 * pmed, 1e3 * plo, 1e3 * phi)
+    grid_bands = None
+    if profiles is not None and grid is not None:  # the sweep on the same profiles (its rut stays nominal)
+        t0 = time.perf_counter()
+        grid_bands = machine_grid_bands(case, profiles, soil=soil, progress=LOGGER.info,
+                                        receptance_method=receptance_method)
+        LOGGER.info("operator's sweep on %d profiles x %d points in %.3f s; 5 / 50 / 95 %% bands (the sweep's rut "
+                    "is nominal only):", len(profiles), grid.a_w.size, time.perf_counter() - t0)
+        for line in grid_band_lines(grid_bands):
+            LOGGER.info("  %s", line)
     return machine_dataset(solution, machine, case, soil, wheel_names=wheel_names(case), loads=loads,
-                           sweep=sweep, wayside=wayside, grid=grid, bands=bands)
+                           sweep=sweep, wayside=wayside, grid=grid, bands=bands, grid_bands=grid_bands)
+
+
+def grid_band_lines(grid_bands):
+    """Format the sweep's bands per grid point: PPV, a_w and the worst wheel's z_rms, median [5 %, 95 %].
+
+    Parameters
+    ----------
+    grid_bands : MachineGridBands
+        The sweep on the profiles (:func:`machine_grid_bands`).
+
+    Returns
+    -------
+    list of str
+        One line per point (pressure [bar], payload [kg], speed [km/h]).
+    """
+    b = grid_bands
+    ppv, aw, z = b.band(b.ppv) * 1e3, b.band(b.a_w), b.band(b.z_rms.max(axis=-1)) * 1e3
+    lines = []
+    for i, p in enumerate(b.pressure):
+        for j, m in enumerate(b.payload):
+            for k, v in enumerate(b.speed):
+                at = (slice(None), i, j, k)
+                lines.append(f"{p * 1e-5:.3g} bar, payload {m:g} kg, {v * 3.6:.3g} km/h: "
+                             f"PPV at {b.distance:g} m {_band_text(ppv[at])} mm/s; a_w {_band_text(aw[at])} m/s^2; "
+                             f"z_rms worst wheel {_band_text(z[at])} mm")
+    return lines
+
+
+def _band_text(band):
+    """'median [low, high]' of a (low, median, high) band."""
+    lo, med, hi = band
+    return f"{med:.4g} [{lo:.4g}, {hi:.4g}]"
 
 
 # The docstrings' {key} lines are shared entries (vsoil._docstrings), filled in here.

@@ -34,7 +34,7 @@ MACHINE_BODY_DOFS = {
 
 
 def machine_dataset(solution, machine, case, soil, *, wheel_names, loads, sweep=None, wayside=None, grid=None,
-                    bands=None):
+                    bands=None, grid_bands=None):
     """Pack a :class:`vsoil.vehicle.machine.MachineSolution` into an ``xarray.Dataset``.
 
     Coordinates ``frequency`` [Hz], ``wheel`` (names) and ``component`` (uncorrelated
@@ -70,6 +70,12 @@ def machine_dataset(solution, machine, case, soil, *, wheel_names, loads, sweep=
         The machine on the profiles of a survey's ensemble: per profile
         (``profile_z_rms``, ``profile_a_w``, ``profile_ppv`` on ``band_distance``) and their
         bands on ``percentile`` (``z_rms_band``, ``a_w_band``, ``ppv_band``).
+    grid_bands : vsoil.study.machine.MachineGridBands, optional
+        The operator's sweep on the same profiles (needs ``grid``): per profile
+        (``profile_grid_z_rms``, ``profile_grid_a_w``, ``profile_grid_ppv``) and their bands
+        on (``percentile``, ``grid_pressure``, ``grid_payload``, ``grid_speed``[, ``wheel``])
+        (``z_rms_sweep_band``, ``a_w_sweep_band``, ``ppv_sweep_band``). The sweep's rut
+        (``grid_rut``) stays nominal only, as the attributes say.
 
     Returns
     -------
@@ -155,11 +161,14 @@ def machine_dataset(solution, machine, case, soil, *, wheel_names, loads, sweep=
                              "sweep's pressure"})
         data["sweep_contact_radius"] = (pw, r_sweep, {"units": "m", "long_name": "contact radius, all tyres "
                                                       "at the sweep's pressure"})
+    if grid_bands is not None and grid is None:
+        raise ValueError("machine_dataset: grid_bands needs the nominal sweep grid (grid=None given)")
     for part in ((_machine_wayside_variables(wayside) if wayside is not None else None),
                  (_machine_grid_variables(grid, ride) if grid is not None else None),
-                 (_machine_band_variables(bands, ride) if bands is not None else None)):
+                 (_machine_band_variables(bands, ride) if bands is not None else None),
+                 (_machine_grid_band_variables(grid_bands, ride) if grid_bands is not None else None)):
         if part is not None:
-            coords.update(part[0])
+            coords.update({k: v for k, v in part[0].items() if k not in coords})
             data.update(part[1])
     attrs = _base_attrs(case, "machine solve")
     attrs["ground_cross"] = str(s.ground.cross)
@@ -169,7 +178,41 @@ def machine_dataset(solution, machine, case, soil, *, wheel_names, loads, sweep=
                                if case["soil"].get("layers") else "Lamb's half-space point load of soil.c_p, soil.c_s")
     if bands is not None:
         attrs["bands_source"] = str(bands.source)
+    if grid_bands is not None:
+        attrs["sweep_bands"] = (f"z_rms_sweep_band, a_w_sweep_band, ppv_sweep_band: the operator's sweep on "
+                                f"{len(grid_bands.profiles)} profiles of {grid_bands.source}; the sweep's rut "
+                                "(grid_rut, with a passage block) is nominal only: a time-domain passage per point "
+                                "per profile is not run")
     return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def _machine_grid_band_variables(b, ride):
+    """The operator's sweep on a survey's profiles and its bands (:class:`vsoil.study.machine.MachineGridBands`)."""
+    coords = {
+        "profile": ("profile", np.arange(len(b.profiles), dtype=np.int64), {
+            "units": "1", "long_name": f"profile drawn from the survey's ensemble ({b.source})"}),
+        "percentile": ("percentile", np.asarray(b.percentiles, float), {"units": "%", "long_name": "percentile "
+                       "over the profiles"}),
+    }
+    g3 = ("grid_pressure", "grid_payload", "grid_speed")
+    g4 = g3 + ("wheel",)
+    at = f"at {b.distance:g} m from the path abreast of a +-30 m passage, layered point load of the profile"
+    over = "percentile over the profiles"
+    data = {
+        "profile_grid_z_rms": (("profile",) + g4, b.z_rms, {"units": "m", "equation": "33", "long_name": "rms "
+                               "dynamic sinkage per passage of the wheel at the sweep point on the profile"}),
+        "profile_grid_a_w": (("profile",) + g3, b.a_w, {**ride, "units": "m s-2", "long_name": "W_k-weighted rms "
+                             "vertical acceleration at the driver's seat at the sweep point on the profile"}),
+        "profile_grid_ppv": (("profile",) + g3, b.ppv, {"units": "m s-1", "long_name": "peak particle velocity "
+                             f"estimate {at}", "distance_m": b.distance}),
+        "z_rms_sweep_band": (("percentile",) + g4, b.band(b.z_rms), {"units": "m", "equation": "33", "long_name":
+                             f"rms dynamic sinkage per passage of the wheel at the sweep point, {over}"}),
+        "a_w_sweep_band": (("percentile",) + g3, b.band(b.a_w), {**ride, "units": "m s-2", "long_name":
+                           f"W_k-weighted rms vertical acceleration at the driver's seat at the sweep point, {over}"}),
+        "ppv_sweep_band": (("percentile",) + g3, b.band(b.ppv), {"units": "m s-1", "long_name": "peak particle "
+                           f"velocity estimate {at}, {over}", "distance_m": b.distance}),
+    }
+    return coords, data
 
 
 def _machine_wayside_variables(result):
@@ -261,7 +304,8 @@ def _machine_grid_variables(grid, ride):
     }
     if grid.rut is not None:
         data["grid_rut"] = (g3, grid.rut, {"units": "m", "long_name": "rut depth after the machine (time-domain "
-                            "passage of all wheels)"})
+                            "passage of all wheels)", "comment": "nominal ground only (no band over a survey's "
+                                                                  "profiles)"})
     return coords, data
 
 
