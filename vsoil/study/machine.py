@@ -629,8 +629,12 @@ class MachineGridBands:
     ----------
     profiles : list
         The elastic :class:`vsoil.ground.layered.LayeredHalfSpace` profiles.
-    pressure, payload, speed : numpy.ndarray
-        The sweep's axes: inflation pressure [Pa], payload [kg], speed [m/s].
+    pressure : numpy.ndarray
+        Inflation pressures of every tyre [Pa].
+    payload : numpy.ndarray
+        Payloads on the body [kg].
+    speed : numpy.ndarray
+        Speeds [m/s].
     z_rms : numpy.ndarray
         RMS dynamic sinkage per passage, (profile, pressure, payload, speed, wheel) [m].
     a_w : numpy.ndarray

@@ -187,7 +187,7 @@ def machine_dataset(solution, machine, case, soil, *, wheel_names, loads, sweep=
 
 
 def _machine_grid_band_variables(b, ride):
-    """The operator's sweep on a survey's profiles and its bands (:class:`vsoil.study.machine.MachineGridBands`)."""
+    """The operator's sweep on a survey's profiles, its bands (:class:`vsoil.study.machine.MachineGridBands`)."""
     coords = {
         "profile": ("profile", np.arange(len(b.profiles), dtype=np.int64), {
             "units": "1", "long_name": f"profile drawn from the survey's ensemble ({b.source})"}),
