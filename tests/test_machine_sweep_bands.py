@@ -7,6 +7,7 @@ band's order and finiteness, the dataset's round trip and the budget's count of 
 
 import copy
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -17,6 +18,7 @@ from vsoil.study.config import validate_case
 from vsoil.study.machine import grid_band_lines, machine_grid_bands, machine_grid_sweep
 from vsoil.study.stages import characterize_case
 from vsoil.study.validation import load_study
+from tests.test_cf import _check, cfchecks  # noqa: F401 (the checker fixture)
 
 ROOT = Path(__file__).resolve().parents[1]
 LAYERS = [{"thickness": 1.5, "c_p": 300.0, "c_s": 60.0}, {"c_p": 750.0, "c_s": 150.0}]
@@ -32,7 +34,12 @@ def _case(layers=LAYERS):
                                 "ppv_distance": 6.0}
     case["wayside"] = {"x": {"min": -6.0, "max": 6.0, "points": 5}, "y": {"min": 2.0, "max": 8.0, "points": 3},
                        "f_min": 2.0, "f_max": 10.0, "loss_factor": 0.05}
-    case["soil"]["layers"] = layers
+    if layers is None:  # the homogeneous soil of the tests (a survey case's nominal ground)
+        del case["soil"]["layers"]
+        case["wayside"]["y"] = {"min": 6.0, "max": 12.0, "points": 2}
+        case["layered"] = {"profiles": 2, "seed": 0}
+    else:
+        case["soil"]["layers"] = layers
     return validate_case(case)
 
 
@@ -81,7 +88,7 @@ def test_band_is_ordered_finite_and_moved_by_the_profile(three_profiles):
     assert np.allclose(b.ppv[1], nominal.ppv, rtol=1e-12) and np.allclose(b.z_rms[1], nominal.z_rms, rtol=1e-12)
 
 
-def test_dataset_written_and_read_back(three_profiles, tmp_path):
+def test_dataset_written_and_read_back(three_profiles, tmp_path, cfchecks):  # noqa: F811
     from vsoil.io.datasets import machine_dataset, read_netcdf, write_netcdf
     from vsoil.study.machine import machine_solution, wheel_names
 
@@ -91,6 +98,8 @@ def test_dataset_written_and_read_back(three_profiles, tmp_path):
                          grid_bands=b)
     path = tmp_path / "machine.nc"
     write_netcdf(ds, path)
+    _, found = _check(cfchecks, path)
+    assert not found["FATAL"] and not found["ERROR"], found
     back = read_netcdf(path)
     assert back["ppv_sweep_band"].dims == ("percentile", "grid_pressure", "grid_payload", "grid_speed")
     assert back["z_rms_sweep_band"].dims == ("percentile", "grid_pressure", "grid_payload", "grid_speed", "wheel")
@@ -139,3 +148,49 @@ def test_budget_refusal_counts_the_profiles():
     case["layered"]["profiles"] = 50
     with pytest.raises(ValueError, match=r"layered.profiles \(50\)"):
         check_budget({**study, "budget": budget})
+
+
+def _fake_survey(c_s_top, rho):
+    """A survey dataset of the shape vsoil.io.datasets.survey_dataset writes: accepted models on (model, layer)."""
+    import xarray as xr
+
+    n = len(c_s_top)
+    return xr.Dataset({
+        "thickness": (("model", "layer"), np.array([[1.5, 0.0]] * n)),
+        "c_s": (("model", "layer"), np.array([[c, 150.0] for c in c_s_top])),
+        "c_p": (("model", "layer"), np.array([[5.0 * c, 750.0] for c in c_s_top])),
+        "rho": (("layer",), np.array([rho, rho])),
+        "misfit": (("model",), np.linspace(0.5, 0.7, n)),
+        "acceptance": ((), 1.0),
+    })
+
+
+def test_machine_stage_of_a_survey_case_sweeps_the_drawn_profiles_and_the_figure_shades_them(tmp_path, caplog):
+    """The stage: the same profiles as the machine bands (case_profiles), the sweep's bands in the dataset,
+    the log per profile and per point, and workflow/scripts/machine_pressure.py drawing the shaded figure."""
+    import logging
+    import runpy
+
+    from vsoil.io.datasets import write_netcdf
+    from vsoil.study.layered import case_profiles
+    from vsoil.study.machine import machine_stage
+
+    case = _case(layers=None)
+    soil = characterize_case(case)
+    survey = _fake_survey([55.0, 60.0, 66.0], float(soil.rho))
+    with caplog.at_level(logging.INFO, logger="vsoil"):
+        ds = machine_stage(case, soil=soil, survey=survey)
+    profiles = case_profiles(case, survey)
+    ref = machine_grid_bands(case, profiles, soil=soil)
+    np.testing.assert_array_equal(ds["profile_grid_ppv"].values, ref.ppv)
+    np.testing.assert_array_equal(ds["profile_c_s"].values[:, 0], [p.c_s[0] for p in profiles])
+    assert ds["ppv_sweep_band"].shape == (3, 2, 1, 2) and np.all(np.isfinite(ds["ppv_sweep_band"].values))
+    text = caplog.text
+    assert "operator's sweep on profile 2 of 2" in text and "PPV at 6 m" in text and "nominal only" in text
+    path = write_netcdf(ds, tmp_path / "machine.nc")
+    logging.getLogger().handlers.clear()  # the script configures the root logger on its log file
+    snakemake = SimpleNamespace(input=SimpleNamespace(data=str(path)), output=[str(tmp_path / "machine_pressure.png")],
+                                log=[str(tmp_path / "machine_pressure.log")], wildcards=SimpleNamespace(case="c"))
+    runpy.run_path(str(ROOT / "workflow" / "scripts" / "machine_pressure.py"), init_globals={"snakemake": snakemake})
+    assert (tmp_path / "machine_pressure.png").stat().st_size > 0
+    assert "shading the 5-95 % bands of the sweep over 2 profiles" in (tmp_path / "machine_pressure.log").read_text()
