@@ -9,7 +9,9 @@
 #   z_rms per wheel, a_w at the seat, the coherent wayside PPV map with DIN 4150-3 screening, machine.png,
 #   machine_wayside.png) and on 8 profiles drawn from the ensemble, with 5 / 50 / 95 % bands of z_rms per
 #   wheel, a_w and PPV against distance (machine.nc *_band, machine_bands.png);
-# - the inflation-pressure sweep (machine_pressure.png);
+# - the inflation-pressure sweep (machine_pressure.png); a machine.sweep here would also run on the 8 profiles
+#   with 5-95 % bands of PPV, a_w and z_rms per point (machine.nc *_sweep_band), but costs ~3.5 min more for
+#   2 pressures x 2 speeds (docs/machine.md section 8), so this study keeps the inflation sweep;
 # - the time-domain machine passage (rut per track, rear wheels on the front's rut) and its rerun recording
 #   (machine_passage.nc, machine_passage.png, machine_passage.rrd), on the survey's homogeneous speeds, and
 #   the same passage (same roughness) on the same 8 profiles, every contact fitted to the profile's layered
