@@ -39,7 +39,8 @@ rule machine:
 
 
 # machine cases whose survey is inverted to a profile ensemble: the machine on profiles drawn from it too,
-# z_rms, a_w and PPV per distance with their 5-95 % bands (machine.nc, machine_bands.png)
+# z_rms, a_w and PPV per distance with their 5-95 % bands (machine.nc, machine_bands.png), and with machine.sweep
+# the sweep on the same profiles (machine.nc *_sweep_band)
 MACHINE_SURVEY_CASES = [c for c in MACHINE_CASES if c in SURVEY_CASES]
 ruleorder: machine_survey > machine
 
@@ -58,7 +59,8 @@ use rule machine as machine_survey with:
 
 
 # cases with machine.sweep (rut or z_rms, a_w, PPV at ppv_distance against the tyre pressure, a line per payload
-# and speed) or machine.inflation_sweep (z_rms per wheel and a_w against the tyre pressure)
+# and speed; on a survey case shaded with the 5-95 % band of the sweep over the drawn profiles, the rut nominal
+# only) or machine.inflation_sweep (z_rms per wheel and a_w against the tyre pressure)
 rule machine_pressure:
     input:
         data=f"{RESULTS}/{{case}}/machine.nc",
