@@ -143,7 +143,7 @@ def test_sweep_rut_after_the_machine_deepens_with_inflation_pressure():
     assert grid.rut.shape == (2, 1, 1) and np.all(np.isfinite(grid.rut))
     assert 1e-3 < grid.rut[0, 0, 0] < grid.rut[1, 0, 0] < 0.2
     # the stored value is the mean rut after the machine of that point's passage
-    from vsoil.study.machine import _grid_point
+    from vsoil.study.machine_case import _grid_point
 
     base, _ = machine_from_case(case)
     point = _grid_point(case, base, 1.6e5, 0.0, 5.56)

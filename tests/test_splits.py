@@ -1,7 +1,8 @@
 """Modules split into parts by topic keep their names: the old module re-exports its parts.
 
 ``vsoil.study.config`` (parts ``config_yaml``, ``config_ranges``, ``case_checks``),
-``vsoil.study.batch`` (``receptance_table``), ``vsoil.vehicle.machine`` (``machine_roughness``,
+``vsoil.study.batch`` (``receptance_table``), ``vsoil.study.machine``
+(``machine_response``, ``machine_sweep``), ``vsoil.vehicle.machine`` (``machine_roughness``,
 ``machine_solve``) and ``vsoil.assessment`` (one module per standard) were each one module. Every
 public name a part defines at its top level (function, class or constant, read from its source)
 must be reachable from the old module as the very same object, so that user code, the workflow
@@ -22,6 +23,7 @@ from tests.conftest import ROOT
 SPLITS = {
     "vsoil.study.config": ("vsoil.study.config_yaml", "vsoil.study.config_ranges", "vsoil.study.case_checks"),
     "vsoil.study.batch": ("vsoil.study.receptance_table",),
+    "vsoil.study.machine": ("vsoil.study.machine_response", "vsoil.study.machine_sweep"),
     "vsoil.vehicle.machine": ("vsoil.vehicle.machine_roughness", "vsoil.vehicle.machine_solve"),
     "vsoil.assessment": ("vsoil.assessment.iso2631_1", "vsoil.assessment.iso2631_2",
                          "vsoil.assessment.din4150_3", "vsoil.assessment.din4150_2"),
