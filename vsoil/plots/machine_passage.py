@@ -62,9 +62,11 @@ def machine_passage_figure(ds, *, title=""):
                             zorder=0, label=f"5-95 % band over {ds.sizes['profile']} survey profiles: mean "
                                             f"{mean[1]:.4g} [{mean[0]:.4g}, {mean[-1]:.4g}] mm, max {peak[1]:.4g} "
                                             f"[{peak[0]:.4g}, {peak[-1]:.4g}] mm")
-        for b in bounds:
+        for i, b in enumerate(bounds):  # one bound per patch size: name the wheels it belongs to
             if b <= top:
-                ax.axhline(b, color="k", ls="--", lw=0.8, label=f"bound c_max = eps_max h_c = {b:.1f} mm (eq 1)")
+                under = ", ".join(names[k] for k in wheels if round(1e3 * float(cmax[k]), 9) == b)
+                ax.axhline(b, color="k", ls=("--", ":", "-.")[i % 3], lw=0.8,
+                           label=f"bound c_max = eps_max h_c of {under} = {b:.1f} mm (eq 1)")
         beyond = [b for b in bounds if b > top]
         if beyond:  # in the legend, not on the axis
             ax.plot([], [], " ", label=f"bound c_max = eps_max h_c (eq 1) = {', '.join(f'{b:.0f}' for b in beyond)} mm, "
