@@ -154,7 +154,7 @@ def test_cycle_finder_finds_a_cycle():
 
 def test_edges_resolve_relative_and_submodule_imports():
     """A relative ``from . import x``, a lazy import and ``from pkg import submodule`` are edges."""
-    assert {"vsoil.study.machine_passage", "vsoil.study.layered"} <= _edges("vsoil.study.machine_sweep")  # lazy
+    assert {"vsoil.study.machine_passage", "vsoil.study.bands"} <= _edges("vsoil.study.machine_sweep")  # lazy, relative
     assert {"vsoil.study.layered", "vsoil.ground.coupling", "vsoil.vehicle.machine",
             "vsoil.assessment"} <= _edges("vsoil.study.machine_response")
     assert "vsoil.study.machine_passage" not in _edges("vsoil.study.machine_case")

@@ -40,6 +40,7 @@ import numpy as np
 
 from vsoil.ground import layered
 from vsoil.ground import rational
+from .bands import BAND_PERCENTILES, ProfileBands, profile_band
 from .passage import PASSAGE_SUMMARY, passage_summary
 from .stages import case_frequencies, characterize_case, linear_solution, nonlinear_solution
 from .sweep import solution_summary
@@ -47,8 +48,6 @@ from .sweep import solution_summary
 __all__ = ["BAND_PERCENTILES", "profile_band", "LayeredStage", "case_profiles", "layered_stage", "profile_from_layers",
            "wave_profile"]
 
-#: Percentiles of the bands [%].
-BAND_PERCENTILES = (5.0, 50.0, 95.0)
 #: Distance-table points of the layered wayside Green's function [-].
 N_DISTANCES = 96
 #: Most frequencies of the wayside band the layered Green's function is evaluated at [-].
@@ -56,7 +55,7 @@ MAX_WAYSIDE_FREQUENCIES = 400
 
 
 @dataclass
-class LayeredStage:
+class LayeredStage(ProfileBands):
     """Results of a case on each of its layered profiles, and their bands.
 
     Parameters
@@ -96,39 +95,6 @@ class LayeredStage:
     passage: dict
     source: str
     percentiles: tuple = BAND_PERCENTILES
-
-    def band(self, values):
-        """Return the 5 / 50 / 95 % percentiles of per-profile values over the profiles (:func:`profile_band`).
-
-        Parameters
-        ----------
-        values : numpy.ndarray
-            Values with the profiles on the first axis [any unit].
-
-        Returns
-        -------
-        numpy.ndarray
-            Percentiles ``percentiles`` on the first axis [unit of ``values``].
-        """
-        return profile_band(values, self.percentiles)
-
-
-def profile_band(values, percentiles=BAND_PERCENTILES):
-    """Return the percentiles of per-profile values over the profiles (first axis).
-
-    Parameters
-    ----------
-    values : numpy.ndarray
-        Values with the profiles on the first axis [any unit].
-    percentiles : sequence of float, optional
-        Percentiles [%]; default :data:`BAND_PERCENTILES`.
-
-    Returns
-    -------
-    numpy.ndarray
-        The percentiles on the first axis [unit of ``values``].
-    """
-    return np.percentile(np.asarray(values, float), percentiles, axis=0)
 
 
 def profile_from_layers(layers, *, rho):

@@ -33,6 +33,7 @@ import numpy as np
 
 from vsoil.ground import machine_field
 from .._docstrings import expand_module
+from .bands import BAND_PERCENTILES, ProfileBands
 from .config import validate_case
 from .machine_case import (  # noqa: F401  (machine_from_case, wheel_names, check_machine_case: re-exported)
     check_machine_case, check_profiles_speed, machine_from_case, wheel_names)
@@ -47,7 +48,7 @@ from .wayside import _axis
 
 
 @dataclass(frozen=True)
-class MachineBands:
+class MachineBands(ProfileBands):
     """The machine on each profile of a survey's ensemble, and the 5 / 50 / 95 % bands.
 
     Parameters
@@ -78,24 +79,7 @@ class MachineBands:
     ppv: np.ndarray
     dominant_frequency: np.ndarray
     source: str
-    percentiles: tuple = (5.0, 50.0, 95.0)
-
-    def band(self, values):
-        """Return the percentiles of per-profile values over the profiles (first axis).
-
-        Parameters
-        ----------
-        values : numpy.ndarray
-            Values with the profiles on the first axis [any unit].
-
-        Returns
-        -------
-        numpy.ndarray
-            Percentiles ``percentiles`` on the first axis [unit of ``values``].
-        """
-        from .layered import profile_band
-
-        return profile_band(values, self.percentiles)
+    percentiles: tuple = BAND_PERCENTILES
 
 
 def band_distances(case):

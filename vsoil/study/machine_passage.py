@@ -36,7 +36,8 @@ from vsoil.ground.rational import fit_layered
 from vsoil.interaction.machine_passage import simulate_machine_passage, track_of
 from vsoil.vehicle.roughness import roughness_realization
 from .config import validate_case
-from .layered import case_profiles, profile_band, profile_from_layers, wave_profile
+from .bands import BAND_PERCENTILES, ProfileBands
+from .layered import case_profiles, profile_from_layers, wave_profile
 from .machine_case import check_profiles_speed, machine_from_case, wheel_names
 from .progress import progress_logger
 from .stages import characterize_case
@@ -295,7 +296,7 @@ def rut_after_machine(case, *, length=None, seed=None):
 
 
 @dataclasses.dataclass(frozen=True)
-class MachineRutBands:
+class MachineRutBands(ProfileBands):
     """The time-domain machine passage on each profile of a survey's ensemble: the rut and its bands.
 
     Parameters
@@ -326,7 +327,7 @@ class MachineRutBands:
     a_w: np.ndarray
     wall_time: np.ndarray
     source: str
-    percentiles: tuple = (5.0, 50.0, 95.0)
+    percentiles: tuple = BAND_PERCENTILES
 
     @property
     def rut_mean(self):
@@ -337,21 +338,6 @@ class MachineRutBands:
     def rut_max(self):
         """Largest rut depth per profile and track, (profile, track) [m]."""
         return self.rut.max(axis=2)
-
-    def band(self, values):
-        """Return the percentiles of per-profile values over the profiles (first axis).
-
-        Parameters
-        ----------
-        values : numpy.ndarray
-            Values with the profiles on the first axis [any unit].
-
-        Returns
-        -------
-        numpy.ndarray
-            Percentiles ``percentiles`` on the first axis [unit of ``values``].
-        """
-        return profile_band(values, self.percentiles)
 
 
 def rut_band_profiles(case, survey):

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._docstrings import expand_module
+from .bands import BAND_PERCENTILES, ProfileBands
 from .machine_case import _grid_axes, _grid_point, machine_from_case
 from .machine_response import machine_solution, ppv_at_distance
 from .stages import characterize_case
@@ -162,7 +163,7 @@ def machine_grid_sweep(case, soil=None, receptance_method="fast", rut=None, prof
 
 
 @dataclass(frozen=True)
-class MachineGridBands:
+class MachineGridBands(ProfileBands):
     """The operator's sweep on each profile of a survey's ensemble, and its 5 / 50 / 95 % bands.
 
     Parameters
@@ -199,24 +200,7 @@ class MachineGridBands:
     ppv: np.ndarray
     distance: float
     source: str
-    percentiles: tuple = (5.0, 50.0, 95.0)
-
-    def band(self, values):
-        """Return the percentiles of per-profile values over the profiles (first axis).
-
-        Parameters
-        ----------
-        values : numpy.ndarray
-            Values with the profiles on the first axis [any unit].
-
-        Returns
-        -------
-        numpy.ndarray
-            Percentiles ``percentiles`` on the first axis [unit of ``values``].
-        """
-        from .layered import profile_band
-
-        return profile_band(values, self.percentiles)
+    percentiles: tuple = BAND_PERCENTILES
 
 
 def machine_grid_bands(case, profiles, *, soil=None, progress=None, source="the survey's profile ensemble",
