@@ -182,6 +182,27 @@ def test_three_layer_soft_site_median_within_5_percent_and_truth_inside_the_band
     assert np.all(np.diff(res.c_s, axis=1) >= 0)
 
 
+def test_travel_time_average_c_s_is_the_closed_form_and_narrower_than_a_layer(three_layers):
+    from vsoil.survey.ensemble import _average_c_s
+
+    # closed form: z / sum(h_i / c_i) over the parts above z (3 m of 120, 8 m of 250, then 400 m/s)
+    h, cs = [[3.0, 8.0, 0.0]], [[120.0, 250.0, 400.0]]
+    for z, expect in ((2.0, 120.0), (7.0, 7.0 / (3 / 120 + 4 / 250)), (20.0, 20.0 / (3 / 120 + 8 / 250 + 9 / 400))):
+        assert _average_c_s(h, cs, z)[0] == pytest.approx(expect, rel=1e-12)
+    with pytest.raises(ValueError, match="z"):
+        _average_c_s(h, cs, 0.0)
+    res, *_ = three_layers
+    z = 11.0  # the bottom of the stack, inside the resolved depth
+    truth = z / (3 / 120 + 8 / 250)
+    lo, med, hi = res.average_c_s_band(z)
+    # measured: 193.0 m/s in [190.8, 197.7, 201.5] (median +2.4 %, within the data's 3 % noise)
+    assert lo <= truth <= hi and abs(med / truth - 1) < 0.03, (lo, med, hi, truth)
+    # the c_S-thickness trade-off cancels in the average: its band is narrower than layer 2's
+    # (measured: 5.4 % of the median against 17.9 % for c_S at 7 m)
+    b2 = res.band_at(7.0)[:, 0]
+    assert (hi - lo) / med < (b2[2] - b2[0]) / b2[1]
+
+
 def test_two_layer_soft_site_recovered_with_refraction_c_p():
     c_p = np.array([300.0, 1500.0])  # a saturated half-space: nu = 0.48
     truth = LayeredProfile([4.0, 0.0], [120.0, 300.0], c_p, RHO)

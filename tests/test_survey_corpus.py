@@ -56,7 +56,7 @@ RESOLVED_PART = 0.25
 XFAIL_REASON = ("the median targets of issue 19 are not met on the whole corpus (measured: truth in the band "
                 "35 of 38 = 92 %, top layer within 5 % 20 of 25, next layer within 10 % 7 of 11, g07 flagged): "
                 "g07 is a search failure (best m 1.51; a search in the 'layer 2 slowest' cone reaches m 0.40 in "
-                "2 of 5 runs only), short lines with 7-12 picks constrain the travel-time average over "
+                "3 of 8 runs only), short lines with 7-12 picks constrain the travel-time average over "
                 "lambda_max/3 (median within -5.5..+4.4 %) but not the top layer's c_S-thickness trade-off "
                 "(wide bands holding the truth, their medians 5-26 % off), the stiff layer over a soft "
                 "half-space gives leaky picks fitted by a wrong normal-mode model, and one layer is thinner than "
@@ -142,6 +142,15 @@ def layer_checks(d, key, res):
         z = 0.5 * (top + bottom)
         out.append((i, float(z), float(tru[i, 2]), res.band_at(z).ravel()))
     return out
+
+
+def average_check(d, key, res):
+    """True travel-time average c_S over the top lambda_max/3 and its 5/50/95 % band (InversionResult)."""
+    from vsoil.survey.ensemble import _average_c_s
+
+    tru = d[f"{str(d[f'{key}/profile'])}/truth"]
+    z = res.resolved_depth_conservative
+    return float(_average_c_s(tru[None, :, 0], tru[None, :, 2], z)[0]), res.average_c_s_band(z)
 
 
 # --------------------------------------------------------------------------- the corpus itself
@@ -308,7 +317,7 @@ def main(keys=None):
     print("| gather | site | noise | ch | dx m | x1 m | picks (modes) | median pick error | layers | "
           "resolved depth m | layer: truth [5 50 95 %] |", flush=True)
     print("|---|---|---|---|---|---|---|---|---|---|---|")
-    rows, flagged = [], []
+    rows, flagged, averages = [], [], []
     for key in keys or _keys(d):
         im, rp = _picks(d, key)
         x = d[f"{key}/offsets"]
@@ -325,6 +334,11 @@ def main(keys=None):
         checks = layer_checks(d, key, res)
         cells = [f"L{i + 1} {truth:.0f} [{lo:.0f} {med:.0f} {hi:.0f}] {'in' if lo <= truth <= hi else 'OUT'}"
                  for i, z, truth, (lo, med, hi) in checks]
+        v_true, v_band = average_check(d, key, res)
+        cells.append(f"V {v_true:.0f} [{v_band[0]:.0f} {v_band[1]:.0f} {v_band[2]:.0f}] "
+                     f"{'in' if v_band[0] <= v_true <= v_band[2] else 'OUT'}")
+        if res.passed:
+            averages.append((key, v_true, *v_band))
         if res.passed:
             rows += [(key, i, z, truth, lo, med, hi) for i, z, truth, (lo, med, hi) in checks]
         else:
@@ -339,6 +353,12 @@ def main(keys=None):
     print(f"\nTruth inside the 5-95 % band: {inside} of {len(rows)} resolved layer parameters "
           f"({100 * inside / max(len(rows), 1):.0f} %) of the gathers whose best model passes the chi-square test; "
           f"flagged: {', '.join(flagged) or 'none'}.")
+    ok = [a[0] for a in averages if abs(a[3] / a[1] - 1) <= 0.05]
+    miss = [f"{a[0]} {100 * (a[3] / a[1] - 1):+.1f} %" for a in averages if abs(a[3] / a[1] - 1) > 0.05]
+    inside_v = sum(a[2] <= a[1] <= a[4] for a in averages)
+    print(f"Travel-time average c_S over the top lambda_max/3 (V): median within 5 % in {len(ok)} of "
+          f"{len(averages)} gathers that pass, truth in the band in {inside_v}"
+          + (f"; misses: {', '.join(miss)}" if miss else "") + ".")
     for i, tol in ((0, 0.05), (1, 0.10)):
         sel = [r for r in rows if r[1] == i and str(d[f"{r[0]}/profile"]) != "gradient"]
         ok = [r[0] for r in sel if abs(r[5] / r[3] - 1) <= tol]

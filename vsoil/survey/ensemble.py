@@ -208,6 +208,49 @@ class InversionResult:
         return _widened(_band(self.band_thickness, self.band_c_s, z), z, self.resolved_depth_conservative,
                         self.resolved_depth, self.prior_c_s)
 
+    def average_c_s_band(self, z):
+        r"""Compute the percentiles of the travel-time average c_S over the top ``z`` of the ensemble.
+
+        .. math:: \bar c_S(z) = z \Big/ \int_0^z \frac{\mathrm d\zeta}{c_S(\zeta)}
+           = z \Big/ \sum_i \frac{h_i(z)}{c_{S,i}},
+
+        with :math:`h_i(z)` the part of layer :math:`i` above :math:`z` (the quantity of
+        :math:`V_{S,30}`, with :math:`z` in place of 30 m). Over the states the bands are taken
+        over (:attr:`band_thickness`, :attr:`band_c_s`), not widened to the prior: it is meant
+        for :math:`z` within the resolved depth, where a short line constrains this average
+        better than one layer's c_S (the layers' c_S-thickness trade-off cancels in it).
+
+        Parameters
+        ----------
+        z : float
+            Depth of the average, > 0 [m].
+
+        Returns
+        -------
+        numpy.ndarray
+            Percentiles :data:`PERCENTILES` of :math:`\bar c_S(z)`, shape (3,) [m/s].
+
+        Raises
+        ------
+        ValueError
+            If ``z`` is not finite and > 0.
+        """
+        return np.percentile(_average_c_s(self.band_thickness, self.band_c_s, z), PERCENTILES)
+
+
+def _average_c_s(thickness, c_s, z):
+    """Travel-time average c_S over the top z of each model, shape (n_models,) [m/s] (rows: layers, last the half-space)."""
+    z = float(np.asarray(finite("z", z, minimum=0.0)))
+    if z <= 0.0:
+        raise ValueError(f"z must be > 0, got {z}")
+    thickness = np.atleast_2d(np.asarray(thickness, dtype=float))
+    c_s = np.atleast_2d(np.asarray(c_s, dtype=float))
+    tops = np.zeros_like(thickness)
+    tops[:, 1:] = np.cumsum(thickness[:, :-1], axis=1)
+    bottoms = np.concatenate([tops[:, 1:], np.full((tops.shape[0], 1), np.inf)], axis=1)
+    part = np.clip(np.minimum(bottoms, z) - tops, 0.0, None)
+    return z / np.sum(part / c_s, axis=1)
+
 
 def _c_s_grid(thickness, c_s, z):
     """c_S of every model at every depth, shape (n_models, n_z)."""
