@@ -57,7 +57,8 @@ XFAIL_REASON = ("the median targets of issue 19 are not met on the whole corpus 
                 "35 of 38 = 92 %, top layer within 5 % 20 of 25, next layer within 10 % 7 of 11, g07 flagged): "
                 "g07 is a search failure (best m 1.51; a search in the 'layer 2 slowest' cone reaches m 0.40 in "
                 "3 of 8 runs only), short lines with 7-12 picks constrain the travel-time average over "
-                "lambda_max/3 (median within -5.5..+4.4 %) but not the top layer's c_S-thickness trade-off "
+                "lambda_max/3 (median within -5.5..+4.4 %; "
+                "within 5 % in 23 of the 28 gathers that pass) but not the top layer's c_S-thickness trade-off "
                 "(wide bands holding the truth, their medians 5-26 % off), the stiff layer over a soft "
                 "half-space gives leaky picks fitted by a wrong normal-mode model, and one layer is thinner than "
                 "lambda_min/3 (results.md, docs/inversion.md)")

@@ -17,7 +17,7 @@ walk's states: a uniform sample of the acceptable models, each with equal weight
 a Bayesian posterior. Below the conservative resolved depth
 (:func:`vsoil.survey.layered_dispersion.resolved_depth`) the band widens to the prior.
 
-The travel-time average c_S over the top z (:meth:`InversionResult.average_c_s_band`,
+The travel-time average c_S over the top z (:meth:`vsoil.survey.ensemble.InversionResult.average_c_s_band`,
 the :math:`V_{S,30}` quantity with z in place of 30 m) is what a short line constrains
 where its few picks leave a layer's c_S-thickness trade-off open: in the average the
 trade-off cancels.
