@@ -71,6 +71,11 @@ def test_survey_dataset_is_finite_where_it_must_be(stage, case, tmp_path):
         assert np.all(np.isfinite(ds[name].values)), name
     assert ds.attrs["polarity_corrected_at_m"] == "[25.0]"
     assert float(ds["resolved_depth"]) == pytest.approx(stage.result.resolved_depth)
+    # the Birge ratio the acceptance used: >= 1, and above 1 exactly when the best profile misfits beyond chi2 / dof
+    res = stage.result
+    assert float(ds["error_scale"]) == pytest.approx(res.error_scale) and res.error_scale >= 1.0
+    n, n_par = res.f.size, 2 * res.n_layers - 1
+    assert (res.error_scale > 1.0) == (n * res.best_misfit**2 > n - n_par)
 
 
 def test_a_survey_of_noise_is_refused(case, tmp_path):

@@ -15,9 +15,12 @@ case = json.loads(snakemake.params.case)
 t0 = time.perf_counter()
 stage = survey_stage(case, progress=logging.info)
 res = stage.result
-logging.info("%d dispersion points, %d SASW pairs; %d profiles accepted (best misfit %.2f, level %.2f); "
+logging.info("%d dispersion points, %d SASW pairs; %d profiles accepted (best misfit %.2f, level %.2f; %s); "
              "resolved depth %.1f-%.1f m; %.1f s", stage.data[0].size, len(stage.pairs), res.size, res.best_misfit,
-             res.acceptance, res.resolved_depth_conservative, res.resolved_depth, time.perf_counter() - t0)
+             res.acceptance, "the best profile fits within the picks' noise" if res.error_scale <= 1.0 else
+             f"the best profile misfits the picks beyond their noise: their sd scaled by {res.error_scale:.3g} (Birge "
+             "ratio), the bands widened", res.resolved_depth_conservative, res.resolved_depth,
+             time.perf_counter() - t0)
 write_netcdf(survey_dataset(stage, case), snakemake.output.data)
 name = snakemake.wildcards.case
 save(dispersion_image(stage.image, curve=stage.curve, pairs=stage.pairs, title=f"{name}: dispersion"),

@@ -74,6 +74,8 @@ def survey_dataset(stage, case):
     for name, value, long_name in (
         ("acceptance", res.acceptance, "misfit level below which a profile is accepted"),
         ("best_misfit", res.best_misfit, "misfit of the best profile"),
+        ("error_scale", res.error_scale, "Birge ratio by which the picks' sd are scaled for the acceptance "
+                                         "(1: the best profile fits within the picks' noise)"),
     ):
         data[name] = ((), float(value), {"units": "1", "long_name": long_name})
     for name, value, long_name in (
