@@ -234,8 +234,8 @@ def _machine_wayside_variables(result):
     return coords, data
 
 
-def _machine_band_variables(bands, ride):
-    """The machine on a survey's profiles and its bands (:class:`vsoil.study.machine.MachineBands`)."""
+def _profile_variables(bands):
+    """The coordinates ``profile``, ``percentile``, ``profile_layer`` and the layers of a band set's profiles."""
     n = len(bands.profiles)
     n_layers = max(len(p.c_s) for p in bands.profiles)
 
@@ -247,12 +247,9 @@ def _machine_band_variables(bands, ride):
                     f"survey's ensemble ({bands.source})"}),
         "percentile": ("percentile", np.asarray(bands.percentiles, float), {"units": "%", "long_name": "percentile "
                        "over the profiles"}),
-        "band_distance": ("band_distance", np.asarray(bands.distances, float), {
-            "units": "m", "long_name": "receiver distance from the path of the PPV band"}),
         "profile_layer": ("profile_layer", np.arange(n_layers, dtype=np.int64), {
             "units": "1", "long_name": "layer of the profile, top first (the last: the half-space)"}),
     }
-    at = "over a +-30 m passage, abreast of its centre, layered point load of the profile"
     data = {
         "profile_c_s": (("profile", "profile_layer"), pad(p.c_s for p in bands.profiles), {
             "units": "m s-1", "long_name": "S-wave speed of the profile's layer"}),
@@ -260,6 +257,17 @@ def _machine_band_variables(bands, ride):
             "units": "m s-1", "long_name": "P-wave speed of the profile's layer"}),
         "profile_thickness": (("profile", "profile_layer"), pad(list(p.thickness) + [np.inf] for p in bands.profiles), {
             "units": "m", "long_name": "thickness of the profile's layer (inf: the half-space)"}),
+    }
+    return coords, data
+
+
+def _machine_band_variables(bands, ride):
+    """The machine on a survey's profiles and its bands (:class:`vsoil.study.machine.MachineBands`)."""
+    coords, data = _profile_variables(bands)
+    coords["band_distance"] = ("band_distance", np.asarray(bands.distances, float), {
+        "units": "m", "long_name": "receiver distance from the path of the PPV band"})
+    at = "over a +-30 m passage, abreast of its centre, layered point load of the profile"
+    data.update({
         "profile_z_rms": (("profile", "wheel"), bands.z_rms, {"units": "m", "equation": "33", "long_name":
                           "rms dynamic sinkage per passage of the wheel on the profile"}),
         "profile_a_w": (("profile",), bands.a_w, {**ride, "units": "m s-2", "long_name": "W_k-weighted rms "
@@ -274,7 +282,7 @@ def _machine_band_variables(bands, ride):
                      "W_k-weighted rms vertical acceleration at the driver's seat, percentile over the profiles"}),
         "ppv_band": (("percentile", "band_distance"), bands.band(bands.ppv), {"units": "m s-1", "long_name":
                      f"peak particle velocity estimate {at}, percentile over the profiles"}),
-    }
+    })
     return coords, data
 
 
@@ -429,29 +437,10 @@ def _rut_band_variables(bands, result):
     if bands.rut.shape[1:] != np.shape(result.rut):
         raise ValueError(f"rut_bands holds ruts of shape {bands.rut.shape[1:]} (track, path_x), the passage "
                          f"{np.shape(result.rut)}: not the same case")
-    n = len(bands.profiles)
-    n_layers = max(len(p.c_s) for p in bands.profiles)
-
-    def pad(rows):
-        return np.array([list(r) + [np.nan] * (n_layers - len(r)) for r in rows], float)
-
-    coords = {
-        "profile": ("profile", np.arange(n, dtype=np.int64), {"units": "1", "long_name": "profile drawn from the "
-                    f"survey's ensemble ({bands.source})"}),
-        "percentile": ("percentile", np.asarray(bands.percentiles, float), {"units": "%", "long_name": "percentile "
-                       "over the profiles"}),
-        "profile_layer": ("profile_layer", np.arange(n_layers, dtype=np.int64), {
-            "units": "1", "long_name": "layer of the profile, top first (the last: the half-space)"}),
-    }
+    coords, data = _profile_variables(bands)
     on = "the time-domain machine passage on the profile (contacts fitted to its layered receptance)"
     over = "percentile over the profiles"
-    data = {
-        "profile_c_s": (("profile", "profile_layer"), pad(p.c_s for p in bands.profiles), {
-            "units": "m s-1", "long_name": "S-wave speed of the profile's layer"}),
-        "profile_c_p": (("profile", "profile_layer"), pad(p.c_p for p in bands.profiles), {
-            "units": "m s-1", "long_name": "P-wave speed of the profile's layer"}),
-        "profile_thickness": (("profile", "profile_layer"), pad(list(p.thickness) + [np.inf] for p in bands.profiles), {
-            "units": "m", "long_name": "thickness of the profile's layer (inf: the half-space)"}),
+    data.update({
         "profile_rut": (("profile", "track", "path_x"), bands.rut, {
             "units": "m", "positive": "down", "long_name": f"rut depth of the track after the machine, {on}"}),
         "profile_rut_mean": (("profile", "track"), bands.rut_mean, {
@@ -471,5 +460,5 @@ def _rut_band_variables(bands, result):
             "units": "m", "long_name": f"largest rut depth of the track after the machine, {over}"}),
         "a_w_band": (("percentile",), bands.band(bands.a_w), {
             "units": "m s-2", "long_name": f"ISO 2631-1 Wk-weighted rms acceleration at the driver's seat, {over}"}),
-    }
+    })
     return coords, data
