@@ -168,12 +168,31 @@ def test_survey_job_refuses_an_ensemble_without_a_model_within_tolerance(monkeyp
                                          r"machine_passage \(the rut band\) need"):
         survey_mod.survey_stage(case)
     # the check itself: above the level refused, one model within it accepted, no consumer no check
-    above = SimpleNamespace(misfit=np.array([1.3, 2.0]), acceptance=1.0, n_evaluated=10)
+    above = SimpleNamespace(misfit=np.array([1.3, 2.0]), acceptance=1.0, n_evaluated=10, passed=True)
     with pytest.raises(ValueError, match=r"best misfit 1.3 vs acceptance level 1 \(2 models kept of 10"):
         survey_mod.check_ensemble(above, ["layered"])
     survey_mod.check_ensemble(above, [])
-    survey_mod.check_ensemble(SimpleNamespace(misfit=np.array([0.9, 2.0]), acceptance=1.0, n_evaluated=10),
-                              ["layered"])
+    survey_mod.check_ensemble(SimpleNamespace(misfit=np.array([0.9, 2.0]), acceptance=1.0, n_evaluated=10,
+                                              passed=True), ["layered"])
+
+
+def test_survey_job_refuses_a_best_profile_that_fails_the_fit_test_unless_told_to_widen():
+    """Models within the (Birge-widened) acceptance level, but the best one fails the chi-square test: the picks
+    are not explained within their uncertainty, so a stage that draws profiles is refused, with the numbers;
+    ``poor_fit: widen`` goes on; without a consumer nothing is checked."""
+    from vsoil.study import survey as survey_mod
+    from vsoil.survey.inversion import fit_test_level
+
+    poor = SimpleNamespace(misfit=np.array([2.0, 2.5]), acceptance=3.0, n_evaluated=10, passed=False,
+                           f=np.arange(20.0), n_layers=3, error_scale=2.1)
+    level = fit_test_level(20, 5)
+    assert level == pytest.approx(24.9958, abs=1e-3)  # chi2_15(0.95), tables
+    with pytest.raises(ValueError, match=r"fails the chi-square fit test: N m\^2 = 80 > chi2_15\(0.95\) = 25 "
+                                         r"\(20 picks, 5 parameters, best misfit 2, Birge ratio 2.1\).*layered would "
+                                         r"draw.*poor_fit: widen"):
+        survey_mod.check_ensemble(poor, ["layered"])
+    survey_mod.check_ensemble(poor, ["layered"], poor_fit="widen")
+    survey_mod.check_ensemble(poor, [])
 
 
 def test_case_profiles_refuses_an_ensemble_of_non_finite_misfits():

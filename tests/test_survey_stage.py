@@ -76,6 +76,10 @@ def test_survey_dataset_is_finite_where_it_must_be(stage, case, tmp_path):
     assert float(ds["error_scale"]) == pytest.approx(res.error_scale) and res.error_scale >= 1.0
     n, n_par = res.f.size, 2 * res.n_layers - 1
     assert (res.error_scale > 1.0) == (n * res.best_misfit**2 > n - n_par)
+    # the chi-square fit test of the best profile, on every layer count: the shipped site passes it
+    from vsoil.survey.inversion import fit_test_level
+
+    assert res.passed == (n * res.best_misfit**2 <= fit_test_level(n, n_par)) and res.passed
 
 
 def test_a_survey_of_noise_is_refused(case, tmp_path):

@@ -260,29 +260,47 @@ def ensemble_consumers(case):
     return ["layered (bands of z_rms, a_w and PPV)"]
 
 
-def check_ensemble(result, consumers):
+def check_ensemble(result, consumers, poor_fit="refuse"):
     """Refuse an inversion whose ensemble holds no model within its tolerance, when stages need it.
+
+    Two ways to have none: no model's misfit is finite and within the acceptance level, or the
+    best profile fails the chi-square fit test (``result.passed`` False: N m^2 above
+    chi2_{N-p}(0.95), so no layered profile of the search explains the picks within their
+    uncertainty; the bands would be the Birge-widened region around a wrong ground). The
+    second is refused unless ``poor_fit`` is ``"widen"``.
 
     Parameters
     ----------
     result : vsoil.survey.inversion.InversionResult
-        The inversion (``misfit`` of the models kept, ``acceptance`` level).
+        The inversion (``misfit`` of the models kept, ``acceptance`` level, ``passed``).
     consumers : sequence of str
         The stages that need the ensemble (:func:`ensemble_consumers`); none: nothing checked.
+    poor_fit : {"refuse", "widen"}, optional
+        ``soil.seismic_survey.inversion.poor_fit``.
 
     Raises
     ------
     ValueError
-        Naming the best misfit, the tolerance (acceptance level), the models evaluated and the
-        stages that would have drawn from the ensemble.
+        Naming the best misfit, the tolerance (acceptance level, or the chi-square level), the
+        models evaluated and the stages that would have drawn from the ensemble.
     """
     if not consumers:
         return
     misfit = np.asarray(result.misfit, float)
     level = float(result.acceptance)
-    if np.any(np.isfinite(misfit) & (misfit <= level)):
-        return
     best = float(np.min(misfit)) if misfit.size else float("nan")
+    if np.any(np.isfinite(misfit) & (misfit <= level)):
+        if result.passed or poor_fit == "widen":
+            return
+        n, n_par = result.f.size, 2 * result.n_layers - 1
+        raise ValueError(f"the survey's best profile fails the chi-square fit test: N m^2 = {n * best ** 2:.4g} > "
+                         f"chi2_{n - n_par}(0.95) = {inversion.fit_test_level(n, n_par):.4g} ({n} picks, "
+                         f"{n_par} parameters, best misfit {best:.4g}, Birge ratio {result.error_scale:.3g}): no "
+                         f"{result.n_layers}-layer profile of the search explains the picks within their "
+                         f"uncertainty, and {', '.join(consumers)} would draw profiles from it. Check the picks "
+                         "(dispersion.png: a higher or leaky mode taken as the fundamental), try "
+                         "inversion.velocity: free (a low-velocity layer) or layer_count: data, or set "
+                         "inversion.poor_fit: widen to go on with the bands widened by the Birge ratio")
     raise ValueError(f"the survey's inversion accepted no model within its tolerance: best misfit {best:.4g} vs "
                      f"acceptance level {level:.4g} ({misfit.size} models kept of {result.n_evaluated} evaluated); "
                      f"{', '.join(consumers)} need(s) profiles drawn from the ensemble, so the survey stops here: "
@@ -332,7 +350,7 @@ def survey_stage(case, *, progress=None):
         f"{sorted(set(mode.tolist()))})")
     rho = float(characterize_case(case).rho)  # eq (2), from the soil tests
     result = inversion.invert_dispersion(f, c, sd, mode=mode, density=rho, **elastic, **opts)
-    check_ensemble(result, ensemble_consumers(case))
+    check_ensemble(result, ensemble_consumers(case), blk["inversion"].get("poor_fit", "refuse"))
     return SurveyStage(stack=stack, quality=d["quality"], reversed_receivers=d["reversed_receivers"],
                        image=d["image"], picks=d["picks"], curve=curve, data=(f, c, sd), pairs=pairs, result=result,
                        files=[str(p) for p in blk["files"]], ridges=d["ridges"], modes=mode)

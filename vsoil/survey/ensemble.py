@@ -111,8 +111,9 @@ class InversionResult:
         ``n_layers="auto"``, the chosen count and the next where it passes the chi-square
         test; the ensemble arrays hold the chosen count).
     passed : bool
-        Whether the chosen count's best misfit passes the chi-square test
-        :math:`N m_\\mathrm{min}^2\\le\\chi^2_{N-p}(0.95)` (``n_layers="auto"``).
+        Whether the best misfit passes the chi-square test
+        :math:`N m_\\mathrm{min}^2\\le\\chi^2_{N-p}(0.95)` (with ``n_layers="auto"``, the
+        chosen count's).
     error_scale : float
         Birge ratio :math:`s=\\max(1, N m_\\mathrm{min}^2/(N-p))^{1/2}` by which the
         acceptance scaled the data's standard deviations: above 1 the best model misfits

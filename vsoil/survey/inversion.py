@@ -136,7 +136,7 @@ from vsoil.survey.layered_dispersion import (_G_CM3, _KM, DC_FRACTION, RESOLVED_
 from vsoil.survey.sasw import p_to_s_ratio
 
 __all__ = ["LayeredProfile", "rayleigh_phase_velocity", "InversionResult", "invert_dispersion",
-           "resolved_depth", "MISSING_RESIDUAL", "DC_FRACTION", "PERCENTILES"]
+           "resolved_depth", "fit_test_level", "MISSING_RESIDUAL", "DC_FRACTION", "PERCENTILES"]
 
 #: Residual, in standard deviations, charged at a frequency where the model has no
 #: root of the requested mode [-].
@@ -332,11 +332,7 @@ def _invert_auto(f, c, sd, labels, counts, kw):
     best = int(np.argmin(bics))
     chosen = results[best]
 
-    def passes(r):
-        return f.size * r.best_misfit ** 2 <= float(stats.chi2.ppf(FIT_CONFIDENCE, f.size - (2 * r.n_layers - 1)))
-
-    chosen.passed = passes(chosen)
-    passing = [chosen] + [r for r in results[best + 1:best + 2] if passes(r)]
+    passing = [chosen] + [r for r in results[best + 1:best + 2] if r.passed]
     chosen.layer_counts = tuple(tried)
     if len(passing) > 1:
         # every count that fits holds acceptable models: the bands are taken over all of them
@@ -354,6 +350,32 @@ def _invert_auto(f, c, sd, labels, counts, kw):
         chosen.c_s_band = chosen.band_at(chosen.depth)
     chosen.pooled_counts = tuple(r.n_layers for r in passing)
     return chosen
+
+
+def fit_test_level(n_data, n_par):
+    """Return the level of the chi-square fit test of a best model, chi2_{N-p}(FIT_CONFIDENCE).
+
+    A best model of misfit m (the rms of the residuals in standard deviations) passes where
+    N m^2 is at most this level (Parker 1994, ch. 2): the picks cannot reject it.
+
+    Parameters
+    ----------
+    n_data : int
+        Number of picks N [-].
+    n_par : int
+        Number of parameters p of the profile (c_S of each layer and the thicknesses) [-].
+
+    Returns
+    -------
+    float
+        The level [-].
+    """
+    return float(stats.chi2.ppf(FIT_CONFIDENCE, int(n_data) - int(n_par)))
+
+
+def _passes_fit_test(m_min, n_data, n_par):
+    """Whether the best model passes the chi-square test N m_min^2 <= :func:`fit_test_level`."""
+    return n_data * m_min ** 2 <= fit_test_level(n_data, n_par)
 
 
 def _acceptance_level(m_min, n_data, n_par, acceptance, confidence):
@@ -514,5 +536,6 @@ def _invert_fixed(f, c, sd, labels, n_layers, *, density, poisson_ratio, c_p, c_
         band_thickness=band_h, band_c_s=band_cs,
         lambda_min=lam_min, lambda_max=lam_max,
         resolved_depth=res_opt, resolved_depth_conservative=res_cons, n_evaluated=int(ms.size),
-        velocity=velocity, seed=seed, data_mode=labels.copy(), prior_c_s=prior, error_scale=scale)
+        velocity=velocity, seed=seed, data_mode=labels.copy(), prior_c_s=prior, error_scale=scale,
+        passed=_passes_fit_test(float(ms.min()), f.size, n_par))
 

@@ -120,6 +120,7 @@ $defs:
           popsize: {type: integer, minimum: 5, maximum: 100, default: 15, description: "Population per parameter of the differential evolution [-]."}
           maxiter: {type: integer, minimum: 10, maximum: 2000, default: 100, description: "Generations of the differential evolution [-]."}
           n_walk: {type: integer, minimum: 0, maximum: 100000, default: 1000, description: "Models of the uniform walk over the acceptable region that the bands are taken from [-]."}
+          poor_fit: {enum: [refuse, widen], default: refuse, description: "When the best profile fails the chi-square fit test (N m^2 > chi2_{N-p}(0.95): no layered model of the search explains the picks within their uncertainty) and a later stage of the case draws profiles from the ensemble: refuse (the survey job stops, naming the numbers) or widen (go on, the picks' sd scaled by the Birge ratio, error_scale in survey.nc)."}
   roughness_profile:
     type: object
     additionalProperties: false
