@@ -34,7 +34,10 @@ is written, and no downstream job starts on it. Nothing of it is knowable at val
 acceptance level is never below the best misfit (``chi2``: sqrt(m_min^2 + chi2_p(q)/N),
 :func:`vsoil.survey.inversion.invert_dispersion`), so the ensemble is empty only when every
 evaluated model's misfit is non-finite (no Rayleigh mode of any model at the picked
-frequencies), which only the inversion shows.
+frequencies), which only the inversion shows. The same job refuses a best profile that fails
+the chi-square fit test (N m^2 above chi2_{N-p}(0.95), :func:`vsoil.survey.inversion.fit_test_level`):
+the accepted region is then the Birge-widened one around a ground that does not explain the
+picks; ``inversion.poor_fit: widen`` goes on with it, and survey.nc records ``error_scale``.
 
 Limits: one source position per survey (several blows).
 """
